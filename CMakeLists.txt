@@ -21,6 +21,8 @@ find_package(SUNDIALS 6 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)  # PkgConfig::MATIO (v5 and v7.3/HDF5)
 
 # Warnings for the project's own targets (not for dependencies).
 add_library(tras_warnings INTERFACE)

@@ -18,7 +18,7 @@ esac
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libceres-dev libnlopt-cxx-dev libnlopt-dev libsundials-dev libtbb-dev
-  liblapack-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  liblapack-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libmatio-dev
   libgtest-dev libbenchmark-dev
 )
 missing=()
