@@ -19,15 +19,17 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libceres-dev libnlopt-cxx-dev libnlopt-dev libsundials-dev libtbb-dev
   liblapack-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libmatio-dev
-  libgtest-dev libbenchmark-dev gnuplot-nox
+  libgtest-dev libbenchmark-dev gnuplot-nox:gnuplot
 )
 # Only the test suite needs these (exported .m/.mat loaded in Octave; the HTML report opened in
 # headless Chromium); the tests skip with a message where they are absent.
 if [ "$mode" = "--test" ]; then
-  packages+=(octave chromium)
+  packages+=(octave:octave-cli chromium:chromium)
 fi
 missing=()
-for p in "${packages[@]}"; do
+for entry in "${packages[@]}"; do
+  p="${entry%%:*}" cmd="${entry#*:}"   # "package:command": any package providing the command will do
+  if [ "$cmd" != "$entry" ] && command -v "$cmd" >/dev/null 2>&1; then continue; fi
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if ((${#missing[@]})); then
