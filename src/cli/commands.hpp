@@ -11,5 +11,9 @@ void addLinearizeCommand(CLI::App& app, std::function<int()>& run);
 void addSimulateCommand(CLI::App& app, std::function<int()>& run);
 void addAnalyzeCommand(CLI::App& app, std::function<int()>& run);
 void addTuneCommand(CLI::App& app, std::function<int()>& run);
+void addReportCommand(CLI::App& app, std::function<int()>& run);
+void addExportCommand(CLI::App& app, std::function<int()>& run);
+void addVerifyCommand(CLI::App& app, std::function<int()>& run);
+void addIdentifyCommand(CLI::App& app, std::function<int()>& run);
 
 }  // namespace tras::cli

@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   tras::cli::addSimulateCommand(app, run);
   tras::cli::addAnalyzeCommand(app, run);
   tras::cli::addTuneCommand(app, run);
+  tras::cli::addReportCommand(app, run);
+  tras::cli::addExportCommand(app, run);
+  tras::cli::addVerifyCommand(app, run);
+  tras::cli::addIdentifyCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -1,0 +1,60 @@
+// `tras identify CONFIG`: system identification from recorded data (static rotor fits and the
+// dynamic multiple-shooting fit); writes results/identify-<config stem>/.
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "identify/identify_config.hpp"
+#include "identify/run.hpp"
+
+namespace tras::cli {
+namespace {
+namespace fs = std::filesystem;
+
+struct IdentifyOptions {
+  std::string config;
+  std::string out;
+  bool quiet = false;
+  int threads = 0;
+};
+
+int identify(const IdentifyOptions& o) {
+  identify::IdentifyConfig c = identify::loadIdentifyConfig(o.config);
+  if (o.threads > 0) c.fit.threads = o.threads;
+  const fs::path dir =
+      o.out.empty() ? fs::path("results") / ("identify-" + fs::path(o.config).stem().string())
+                    : fs::path(o.out);
+  std::ostringstream sink;
+  std::ostream& log = o.quiet ? static_cast<std::ostream&>(sink) : std::cout;
+  const std::string model = identify::runIdentify(c, dir.string(), log);
+  if (!o.quiet)
+    std::cout << "wrote " << dir.string() << "/ (model.yaml, report.md, identification.json, "
+              << (c.dynamic ? "fit_*.csv, replay.yaml, " : "")
+              << (c.has_static ? "static_fit.csv, " : "") << "inputs/)\nidentified model: " << model
+              << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void addIdentifyCommand(CLI::App& app, std::function<int()>& run) {
+  static IdentifyOptions o;
+  auto* c = app.add_subcommand(
+      "identify",
+      "Identify model parameters from recorded data (a tras-identify/1 config: data files in\n"
+      "CSV or MATLAB .mat (v5, v7.3, Simulink structure with time) with a signal mapping, the\n"
+      "base model, free parameters with bounds, outputs and weights, shooting segments, the\n"
+      "delay search, the validation split, and static rotor-characteristic fits). Writes\n"
+      "results/identify-<config stem>/: model.yaml (loads in simulate/tune), report.md,\n"
+      "identification.json, fit_estimation.csv, fit_validation.csv, static_fit.csv,\n"
+      "replay.yaml and inputs/. Bad data (non-increasing or non-uniform time, NaN/Inf, length\n"
+      "mismatch, implausible units) exits 2 naming the file, signal and sample.");
+  c->add_option("config", o.config, "identification config (tras-identify/1)")->required();
+  c->add_option("--out", o.out, "output directory (default results/identify-<config stem>)");
+  c->add_option("--threads", o.threads, "Ceres threads (default: the config's, else 1)");
+  c->add_flag("--quiet", o.quiet, "no progress output");
+  c->callback([&run] { run = [] { return identify(o); }; });
+}
+
+}  // namespace tras::cli

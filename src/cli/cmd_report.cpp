@@ -1,0 +1,78 @@
+// `tras report RUN_DIR`: figures (gnuplot) and report.md + self-contained report.html of a run
+// directory written by simulate, analyze, tune or the identification.
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "report/report.hpp"
+#include "util/error.hpp"
+
+namespace tras::cli {
+namespace {
+
+struct Options {
+  std::string dir;
+  std::string formats = "png,svg";
+  bool no_figures = false;
+  bool quiet = false;
+};
+
+int report(const Options& o) {
+  tras::report::ReportOptions ro;
+  ro.figures = !o.no_figures;
+  ro.png = ro.svg = false;
+  std::stringstream ss(o.formats);
+  std::string f;
+  while (std::getline(ss, f, ',')) {
+    if (f == "png")
+      ro.png = true;
+    else if (f == "svg")
+      ro.svg = true;
+    else
+      throw InputError("--format", f, "expected a comma-separated list of png and svg");
+  }
+  if (!ro.png && !ro.svg) throw InputError("--format", o.formats, "expected png, svg or png,svg");
+  ro.gnuplot = "";  // TRAS_GNUPLOT or gnuplot
+  const tras::report::ReportResult r = tras::report::writeReport(o.dir, ro);
+  if (!o.quiet) {
+    std::string kinds;
+    for (const auto& k : r.kinds) kinds += (kinds.empty() ? "" : ", ") + k;
+    std::printf("report of %s (%s)\n", o.dir.c_str(), kinds.empty() ? "evaluation" : kinds.c_str());
+    for (const auto& n : r.notes) std::printf("  note: %s\n", n.c_str());
+    std::size_t images = 0;
+    for (const auto& fig : r.figures) images += fig.images.size();
+    if (!o.no_figures)
+      std::printf("  %zu figures (%zu image files) in %s/figures/%s\n", r.figures.size(), images,
+                  o.dir.c_str(), r.gnuplot_found ? "" : " (gnuplot missing: scripts only)");
+    std::printf("  wrote %s and %s\n", r.markdown.c_str(), r.html.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addReportCommand(CLI::App& app, std::function<int()>& run) {
+  static Options o;
+  auto* c = app.add_subcommand(
+      "report",
+      "Write the report of a run directory: figures drawn by gnuplot (scripts and data kept in\n"
+      "RUN_DIR/figures/), report.md and a self-contained report.html (figures embedded, no\n"
+      "external files) with the inputs, the metrics tables, the comparison with the paper's\n"
+      "tables for a paper scenario and the figures. Recognises `tras simulate` runs (closed or\n"
+      "open loop), `tras tune` runs (history, best parameters, evaluation/, analysis/,\n"
+      "tables.md), `tras analyze --out` folders (Bode with bandwidth and margins) and\n"
+      "identification runs (fits, residuals, static characteristics). Without gnuplot the\n"
+      "report says so and still has every table.");
+  c->add_option("RUN_DIR", o.dir, "run directory (e.g. results/paper-step__dilqrc_paper)")
+      ->required();
+  c->add_flag("--no-figures", o.no_figures, "tables only: do not run gnuplot");
+  c->add_option("--format", o.formats, "figure formats: png, svg or png,svg (default)");
+  c->add_flag("--quiet,-q", o.quiet, "print nothing but errors");
+  c->footer(
+      "gnuplot: the executable in $TRAS_GNUPLOT, else `gnuplot` on the PATH (pngcairo terminal,\n"
+      "else png). Exit codes: 0 written, 2 not a run directory or a bad option, 1 internal error.");
+  c->callback([&run] { run = [] { return report(o); }; });
+}
+
+}  // namespace tras::cli

@@ -1,0 +1,82 @@
+// The in-memory gain set every export format is generated from: the runtime's gain-file content
+// (runtime::GainFile — exactly what the rig loads), the closed-loop analysis on the design model,
+// the safety verdict and the provenance (content hashes of the files it came from).
+// Schema and variable names: src/export/SCHEMA.md.
+#pragma once
+
+#include <Eigen/Core>
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "config/controller_file.hpp"
+#include "runtime/gain_file.hpp"
+
+namespace tras::exporter {
+
+/// Safety thresholds on the sampled loop (what the runtime executes) on the design model.
+struct SafetyThresholds {
+  double min_gain_margin_db = 6.0;     ///< per plane, loop broken at the plant input
+  double min_phase_margin_deg = 30.0;  ///< per plane
+  double max_spectral_radius = 1.0;    ///< sampled closed loop: max |z| must be below this
+};
+
+/// Linear analysis of one loop (a plane, or the coupled loop) at export time.
+struct LoopAnalysis {
+  std::string name;
+  std::vector<std::complex<double>> eig_continuous;  ///< Eq. 28 closed loop (s-plane)
+  std::vector<std::complex<double>> eig_sampled;     ///< the sampled loop (z-plane)
+  double spectral_radius = 0;
+  bool has_margins = false;  ///< false for the coupled (MIMO) loop
+  double gain_margin_db = 0, gm_frequency = 0, phase_margin_deg = 0, pm_frequency = 0;  ///< sampled
+  double gain_margin_db_continuous = 0, phase_margin_deg_continuous = 0;
+};
+
+/// A file the gains came from, with its SHA-256.
+struct SourceFile {
+  std::string role;  ///< "controller", "design", "model", "campaign", "scenario"
+  std::string path, sha256;
+};
+
+struct Provenance {
+  std::string tool = "tras-workbench 0.1.0";
+  std::string created_utc;  ///< ISO 8601
+  std::vector<SourceFile> files;
+  std::vector<std::string> plant_sources;          ///< per design block, how the plant was obtained
+  std::string campaign, run_id, campaign_fnv1a64;  ///< when exported from a campaign run
+};
+
+struct GainSet {
+  runtime::GainFile gains;  ///< controller, structure, Ts, blocks / ccpidc (schema fields)
+  std::vector<LoopAnalysis> analysis;
+  SafetyThresholds thresholds;
+  bool safety_passed = false;
+  std::vector<std::string> violations;  ///< why it failed (empty when passed)
+  Provenance provenance;
+};
+
+struct ExportOptions {
+  SafetyThresholds thresholds;
+  bool force = false;       ///< export despite violations (recorded in the file)
+  std::string created_utc;  ///< empty: now
+  /// CCPIDC only (its controller file has no design model): the model file whose hover
+  /// linearisation (trim at 0, 0; ZOH at Ts) closes the loop for the stability check. Empty: from
+  /// a campaign run, the first scenario's model; otherwise not checked (a violation).
+  std::string ccpidc_model;
+};
+
+/// The sampled CCPIDC loop as runtime::Ccpidc executes it unsaturated, with r = 0, on the
+/// discrete plant (Ad, Bd, C the two angle rows): z[k+1] = M z[k], z = [x; I (2); D (4, in the
+/// order h_to_uh, v_to_uv, h_to_uv, v_to_uh); x_prev (2)] (deviations from the trim).
+Eigen::MatrixXd ccpidcClosedLoop(const runtime::CcpidcGains& g, const Eigen::MatrixXd& Ad,
+                                 const Eigen::MatrixXd& Bd, const Eigen::MatrixXd& C);
+
+/// Gains, analysis and safety verdict of a controller file (the engine's own design and
+/// discretisation). Violations without `force` are an InputError listing them.
+GainSet fromControllerFile(const config::ControllerFile& c, const ExportOptions& o);
+
+/// From a controller file (.yaml) or a campaign run directory (its best_controller.yaml; the
+/// campaign file copy there is hashed and the run named).
+GainSet fromSource(const std::string& run_dir_or_controller, const ExportOptions& o);
+
+}  // namespace tras::exporter

@@ -1,0 +1,19 @@
+#pragma once
+// One identification run from a config: read and check the data, static and dynamic fits,
+// and the outputs (model.yaml, identification.json, report.md, fit/residual CSVs, inputs/).
+#include <ostream>
+#include <string>
+
+#include "identify/identify_config.hpp"
+#include "model/inteco.hpp"
+
+namespace tras::identify {
+
+/// A tras-model/1 file (YAML text) for `inteco` parameters; characteristics written inline.
+std::string modelFileYaml(const model::IntecoParams<double>& p, const std::string& description);
+
+/// Runs the identification and writes results to `out_dir`; progress lines go to `log`.
+/// Returns the path of the written model file.
+std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std::ostream& log);
+
+}  // namespace tras::identify

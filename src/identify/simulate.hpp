@@ -1,0 +1,50 @@
+#pragma once
+// Simulation of the `inteco` model along a recorded input (any scalar type), and the fit
+// measures of the report: fit %, free-run and k-step-ahead predictions.
+#include <array>
+#include <vector>
+
+#include "identify/params.hpp"
+#include "identify/series.hpp"
+
+namespace tras::identify {
+
+/// The recorded input at sample k with a transport delay of `delay` samples (held before 0).
+inline model::Input<double> inputAt(const Series& d, long k, int delay) {
+  const long n = static_cast<long>(d.size());
+  long j = k - delay;
+  j = j < 0 ? 0 : (j >= n ? n - 1 : j);
+  const double uh = d.has(kUh) ? d.s[kUh][j] : 0.0, uv = d.has(kUv) ? d.s[kUv][j] : 0.0;
+  return model::Input<double>(uh, uv);
+}
+
+/// Simulates from state x at sample `start` over `steps` samples; f(k, x) sees the state at
+/// sample start + k for k = 0..steps. The input is held over each sample (zero-order hold).
+template <class T, class F>
+void simulateRecord(const model::IntecoModel<T>& m, model::State<T> x, const Series& d,
+                    std::size_t start, std::size_t steps, int delay, int substeps, F&& f) {
+  const double h = d.Ts / substeps;
+  for (std::size_t k = 0;; ++k) {
+    f(k, x);
+    if (k == steps) break;
+    const model::Input<double> ud = inputAt(d, static_cast<long>(start + k), delay);
+    const model::Input<T> u{T(ud[0]), T(ud[1])};
+    for (int s = 0; s < substeps; ++s) rk4StepT(m, x, u, h);
+  }
+}
+
+/// 100 (1 - ||y - yhat|| / ||y - mean(y)||).
+double fitPercent(const std::vector<double>& y, const std::vector<double>& yhat);
+/// A state at sample k from the data: measured angles and speeds, rates by central differences
+/// over +-`half` samples (unmeasured signals are 0).
+model::State<double> stateFromData(const model::IntecoParams<double>& p, const Series& d,
+                                   std::size_t k, int half = 5);
+/// Free-run outputs (a_h, a_v, w_h, w_v) over the whole record from x0.
+std::vector<std::array<double, 4>> freeRun(const model::IntecoParams<double>& p, const Series& d,
+                                           const model::State<double>& x0, int delay, int substeps);
+/// k-step-ahead predictions: for every start s (stride `stride`), simulate k samples from
+/// stateFromData(s); returns the predicted and measured output `out` (0..3) at s + k.
+void kStepAhead(const model::IntecoParams<double>& p, const Series& d, int out, int k, int delay,
+                int substeps, int stride, std::vector<double>& y, std::vector<double>& yhat);
+
+}  // namespace tras::identify

@@ -1,0 +1,54 @@
+#pragma once
+// The report as a list of blocks, rendered once as Markdown (report.md, figures linked) and once
+// as self-contained HTML (report.html: figures embedded as data URIs, no external references).
+#include <string>
+#include <vector>
+
+#include "report/report.hpp"
+
+namespace tras::report {
+
+class Document {
+ public:
+  /// Text arguments are Markdown inline text (`code`, **bold**, [link](to)).
+  void heading(int level, const std::string& text);
+  void paragraph(const std::string& text);
+  void bullets(const std::vector<std::string>& items);
+  void table(const std::vector<std::string>& header,
+             const std::vector<std::vector<std::string>>& rows, const std::string& caption = "");
+  /// A drawn (or, without gnuplot, only scripted) figure; paths relative to the run directory.
+  void figure(const FigureFile& f, const std::string& caption);
+  /// A Markdown text included verbatim (in HTML: converted; its headings below `level`).
+  void markdown(const std::string& text, int level);
+  /// A file's text, collapsed in HTML.
+  void code(const std::string& summary, const std::string& text);
+  void note(const std::string& text);
+
+  /// Markdown; `marker` is the first line (an HTML comment).
+  std::string toMarkdown(const std::string& marker) const;
+  /// HTML with figures read from `run_dir` and embedded.
+  std::string toHtml(const std::string& title, const std::string& run_dir) const;
+
+ private:
+  struct Block {
+    enum Kind { Heading, Paragraph, Bullets, Table, Figure, Markdown, Code, Note } kind = Paragraph;
+    int level = 0;
+    std::string text, caption;
+    std::vector<std::string> items;
+    std::vector<std::vector<std::string>> rows;
+    FigureFile fig;
+  };
+  static Block make(Block::Kind kind, int level, const std::string& text);
+  std::vector<Block> blocks_;
+};
+
+/// Minimal Markdown to HTML (headings, paragraphs, lists, pipe tables, fenced code, quotes,
+/// inline code/bold/italic/links/images); headings are shifted so the first level becomes
+/// `base_level`; local images are embedded from `dir`.
+std::string markdownToHtml(const std::string& md, int base_level, const std::string& dir);
+/// Inline Markdown to HTML (escaped).
+std::string inlineHtml(const std::string& s, const std::string& dir);
+std::string htmlEscape(const std::string& s);
+std::string base64(const std::string& bytes);
+
+}  // namespace tras::report

@@ -1,0 +1,17 @@
+# One GoogleTest executable per tests/identify/test_*.cpp, and the .mat fixture generator
+# (run by hand; its output is committed in fixtures/).
+file(GLOB TRAS_identify_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${TRAS_identify_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  tras_add_test(identify_${name} ${src})
+  target_link_libraries(identify_${name} PRIVATE tras_identify)
+endforeach()
+add_executable(identify_make_mat_fixtures make_mat_fixtures.cpp)
+target_link_libraries(identify_make_mat_fixtures PRIVATE PkgConfig::MATIO)
+add_executable(identify_make_synthetic make_synthetic.cpp)
+target_link_libraries(identify_make_synthetic PRIVATE tras_identify)
+target_include_directories(identify_make_synthetic PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(identify_make_synthetic PRIVATE TRAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(identify_test_cli_identify tras)
+target_compile_definitions(identify_test_cli_identify PRIVATE TRAS_BINARY="$<TARGET_FILE:tras>")
+target_link_libraries(identify_test_cli_identify PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,91 @@
+// End to end: `tras identify` on the shipped synthetic config writes a model file that loads
+// and runs through `tras simulate`; bad input exits 2 naming the file.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "config/csv.hpp"
+#include "config/model_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+int run(const std::string& args, const std::string& log) {
+  const std::string cmd = std::string(TRAS_BINARY) + " " + args + " > " + log + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+std::string slurp(const std::string& f) {
+  std::ifstream in(f);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+}  // namespace
+
+TEST(IdentifyCli, SyntheticConfigRecoversTruthAndTheModelSimulates) {
+  const fs::path out = fs::temp_directory_path() / "tras_identify_cli";
+  fs::remove_all(out);
+  const std::string src = TRAS_SOURCE_DIR;
+  ASSERT_EQ(run("identify " + src + "/scenarios/identify/synthetic.yaml --out " + out.string(),
+                (out.string() + ".log")),
+            0)
+      << slurp(out.string() + ".log");
+  for (const char* f : {"model.yaml", "identification.json", "report.md", "fit_estimation.csv",
+                        "fit_validation.csv", "static_fit.csv", "replay.yaml",
+                        "inputs/synthetic.yaml", "inputs/synthetic_40s.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto j = nlohmann::json::parse(slurp((out / "identification.json").string()));
+  EXPECT_EQ(j["dynamic"]["delay_samples"], 1);
+  // The truth of make_synthetic.cpp (first line of the data file).
+  const std::map<std::string, double> truth = {{"inv_I_h", 40700},       {"inv_I_v", 5490},
+                                               {"D_h", 0.02735893623},   {"J_v", 0.02765343434},
+                                               {"k_fh", 0.007067954376}, {"k_fv", 0.010803075},
+                                               {"g_c", 0.0540621648},    {"g_s", 0.088920741},
+                                               {"k_hv", 0.005009944783}, {"c_vh", 0.01603803406}};
+  ASSERT_EQ(j["dynamic"]["estimates"].size(), truth.size());
+  for (const auto& e : j["dynamic"]["estimates"]) {
+    const double t = truth.at(e["key"]);
+    EXPECT_NEAR(e["value"].get<double>(), t, 0.02 * std::abs(t)) << e["key"];
+  }
+  EXPECT_GT(j["dynamic"]["fit"]["alpha_v"]["validation_pct"].get<double>(), 90.0);
+  EXPECT_GT(j["dynamic"]["fit"]["alpha_h"]["k_step_validation_pct"].get<double>(), 90.0);
+  // The model file loads with the project's loader and carries the estimates.
+  const auto lm = tras::config::loadModelFile((out / "model.yaml").string());
+  EXPECT_NEAR(tras::config::parameterValue(lm.model, "J_v"), truth.at("J_v"),
+              0.02 * truth.at("J_v"));
+  // ... and runs through `tras simulate`, reproducing the validation free run.
+  ASSERT_EQ(run("simulate " + (out / "replay.yaml").string() + " --quiet --out " +
+                    (out / "replay").string(),
+                out.string() + ".sim.log"),
+            0)
+      << slurp(out.string() + ".sim.log");
+  const auto tr = tras::config::readCsv((out / "replay" / "traces.csv").string());
+  const auto fv = tras::config::readCsv((out / "fit_validation.csv").string());
+  ASSERT_EQ(tr.column("alpha_v").size(), fv.column("alpha_v_sim").size());
+  for (std::size_t k = 0; k < tr.column("alpha_v").size(); k += 97) {
+    EXPECT_NEAR(tr.column("alpha_v")[k], fv.column("alpha_v_sim")[k], 1e-6);
+    EXPECT_NEAR(tr.column("w_h_rpm")[k], fv.column("w_h_rpm_sim")[k], 1e-3);
+  }
+}
+
+TEST(IdentifyCli, BadDataExitsTwoNamingTheFile) {
+  const fs::path dir = fs::temp_directory_path() / "tras_identify_cli_bad";
+  fs::create_directories(dir);
+  {
+    std::ofstream d(dir / "bad.csv");
+    d << "t,u_h,u_v,alpha_h,alpha_v,w_h_rpm,w_v_rpm\n";
+    for (int k = 0; k < 20; ++k) d << (k == 11 ? 0.05 : 0.01 * k) << ",0.1,0.3,0,0,10,10\n";
+    std::ofstream c(dir / "bad.yaml");
+    c << "format: tras-identify/1\nname: bad\nmodel: " << TRAS_SOURCE_DIR
+      << "/scenarios/models/inteco.yaml\ndata:\n  estimation: {file: bad.csv}\ndynamic:\n  free: "
+         "{k_fh: {}}\n";
+  }
+  const std::string log = (dir / "log.txt").string();
+  EXPECT_EQ(
+      run("identify " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string(), log), 2);
+  const std::string msg = slurp(log);
+  EXPECT_NE(msg.find("bad.csv"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("time, sample 11"), std::string::npos) << msg;
+}

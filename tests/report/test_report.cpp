@@ -1,0 +1,440 @@
+// writeReport on synthetic run directories of every layout: figures are valid PNG/SVG, their
+// data files hold the run's values, the tables hold the metrics, the paper comparison, the
+// margins read off a frequency response match the analytic values, and without gnuplot the
+// tables are still written.
+#include <gtest/gtest.h>
+
+#include "report/document.hpp"
+#include "report/freqresp.hpp"
+#include "report/gnuplot.hpp"
+#include "report/paper.hpp"
+#include "report/report.hpp"
+#include "report/table.hpp"
+#include "tests/report/fixtures.hpp"
+#include "tests/report/images.hpp"
+#include "util/error.hpp"
+
+namespace tras::report {
+namespace {
+using namespace tras::report::test;
+
+bool haveGnuplot() {
+  return findGnuplot("").found;
+}
+
+void expectValidImages(const FigureFile& f, int width, int height) {
+  ASSERT_EQ(f.images.size(), 2u) << f.name;
+  for (const auto& im : f.images) {
+    if (fs::path(im).extension() == ".png") {
+      const Image png = decodePng(im);
+      ASSERT_TRUE(png.error.empty()) << im << ": " << png.error;
+      EXPECT_EQ(png.width, width) << im;
+      EXPECT_EQ(png.height, height) << im;
+      const Stats st = luminance(png);
+      EXPECT_GT(st.variance, 100.0) << im << " looks blank";
+      EXPECT_GT(st.dark_fraction, 0.005) << im;
+    } else {
+      const std::string svg = slurp(im);
+      EXPECT_EQ(checkSvg(svg), "") << im;
+      EXPECT_NE(svg.find("width=\"" + std::to_string(width)), std::string::npos) << im;
+      EXPECT_NE(svg.find("<path"), std::string::npos) << im;
+    }
+  }
+}
+
+const FigureFile* figure(const ReportResult& r, const std::string& name) {
+  for (const auto& f : r.figures)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+TEST(Report, ClosedLoopRunFiguresAreValidAndHoldTheRunsValues) {
+  if (!haveGnuplot()) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+  const fs::path d = freshDir("closed");
+  writeClosedRun(d, "paper-step", "dilqrc_paper", "dilqrc", 1.0, true, 0.002);
+  const ReportResult r = writeReport(d.string());
+  ASSERT_EQ(r.kinds, std::vector<std::string>{"closed-loop"});
+  EXPECT_TRUE(r.gnuplot_found);
+  const FigureFile* resp = figure(r, "response");
+  const FigureFile* ctrl = figure(r, "control");
+  ASSERT_TRUE(resp && ctrl);
+  expectValidImages(*resp, 1000, 780);
+  expectValidImages(*ctrl, 1000, 780);
+  EXPECT_TRUE(fs::exists(d / "figures" / "response.gp"));
+
+  // The data file: reference, measured and output per plane; values as in traces.csv.
+  const auto blocks = readDat(d / "figures" / "response.dat");
+  const Block* ref = findBlock(blocks, 1, "reference r_h");
+  const Block* ah = findBlock(blocks, 1, "dilqrc_paper: α_h");
+  const Block* av = findBlock(blocks, 2, "dilqrc_paper: α_v");
+  const Block* meas = findBlock(blocks, 2, "measured (noise, quantisation)");
+  ASSERT_TRUE(ref && ah && av && meas);
+  ASSERT_EQ(ah->x.size(), 1001u);
+  EXPECT_DOUBLE_EQ(ref->y[500], 0.8);
+  for (int k : {0, 100, 250, 1000}) {
+    EXPECT_NEAR(ah->x[k], 0.01 * k, 1e-9);
+    EXPECT_NEAR(ah->y[k], alphaH(0.01 * k, 1.0), 1e-9) << k;
+    EXPECT_NEAR(av->y[k], alphaV(0.01 * k, 1.0), 1e-9) << k;
+    EXPECT_NEAR(meas->y[k], alphaV(0.01 * k, 1.0) + 0.002 * std::sin(0.37 * k), 1e-9) << k;
+  }
+  const auto cb = readDat(d / "figures" / "control.dat");
+  const Block* u = findBlock(cb, 1, "dilqrc_paper: u_h (unsaturated)");
+  const Block* us = findBlock(cb, 1, "dilqrc_paper: u_h saturated");
+  ASSERT_TRUE(u && us);
+  EXPECT_NEAR(u->y[10], uH(0.1), 1e-9);
+  EXPECT_NEAR(us->y[10], 1.0, 1e-12);  // 1.5 e^-0.1 = 1.357 saturated
+  EXPECT_NEAR(us->y[600], uH(6.0), 1e-9);
+
+  // The HTML embeds the figures and references nothing outside.
+  const std::string html = slurp(d / "report.html");
+  EXPECT_NE(html.find("<img src=\"data:image/png;base64,"), std::string::npos);
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);
+  EXPECT_EQ(html.find("src=\"figures/"), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  const std::string md = slurp(d / "report.md");
+  EXPECT_NE(md.find("![Angle responses: paper-step with dilqrc_paper](figures/response.png)"),
+            std::string::npos);
+  EXPECT_TRUE(isGeneratedReport((d / "report.md").string()));
+}
+
+TEST(Report, ClosedLoopTablesAndPaperComparisonWithoutFigures) {
+  const fs::path d = freshDir("closed-tables");
+  writeClosedRun(d, "paper-step", "dilqrc_paper", "dilqrc", 1.5);
+  ReportOptions o;
+  o.figures = false;
+  const ReportResult r = writeReport(d.string(), o);
+  EXPECT_TRUE(r.figures.empty());
+  EXPECT_FALSE(fs::exists(d / "figures"));
+  const std::string md = slurp(d / "report.md");
+  // metrics row: RT = 2.197 * 1.5 = 3.2955 -> 3.30, ST = 4.494 -> 4.49, IAE 1.20
+  EXPECT_NE(md.find("| dilqrc_paper | horizontal | 3.30 | 4.49 | 0.00 | 1.20 |"), std::string::npos)
+      << md;
+  // comparison with Table 4: the paper's DILQRC horizontal RT 1.22 -> +170 %
+  EXPECT_NE(md.find("Tables 4 and 5"), std::string::npos);
+  EXPECT_NE(md.find("| horizontal | RT [s] | 3.30 | 1.22 | +170 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| vertical | TV | 0.90 | 16.93 | -95 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Figures were not requested"), std::string::npos);
+  // the inputs are listed and shown
+  EXPECT_NE(md.find("`inputs/dilqrc_paper.yaml`"), std::string::npos);
+  EXPECT_NE(md.find("controller: dilqrc"), std::string::npos);
+}
+
+TEST(Report, WithoutGnuplotTheReportSaysSoAndKeepsTablesAndScripts) {
+  const fs::path d = freshDir("nognuplot");
+  writeClosedRun(d, "paper-square", "ccpidc_manual", "ccpidc", 1.0);
+  ReportOptions o;
+  o.gnuplot = "/nonexistent/gnuplot";
+  const ReportResult r = writeReport(d.string(), o);
+  EXPECT_FALSE(r.gnuplot_found);
+  EXPECT_TRUE(r.figures.empty());
+  const std::string md = slurp(d / "report.md");
+  EXPECT_NE(md.find("gnuplot was not found"), std::string::npos);
+  EXPECT_NE(md.find("Table 6"), std::string::npos);  // CCPIDC square wave
+  EXPECT_NE(md.find("| horizontal | IAE | 0.80 | 15.76 |"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(d / "figures" / "response.gp"));  // scripts to run later
+  EXPECT_TRUE(fs::exists(d / "figures" / "response.dat"));
+  EXPECT_FALSE(fs::exists(d / "figures" / "response.png"));
+  const std::string html = slurp(d / "report.html");
+  EXPECT_NE(html.find("gnuplot was not found"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"num\">15.76</td>"), std::string::npos);
+}
+
+TEST(Report, MarksReadOffAFrequencyResponseMatchTheAnalyticLoop) {
+  // L = 2 / (s (s+1) (s+2)): phase crossover at sqrt(2) with |L| = 1/3 -> GM = 20 log10 3.
+  const fs::path d = freshDir("marks");
+  writeFreqResp(d / "horizontal_freqresp.csv", 2.0);
+  const auto t = readTable((d / "horizontal_freqresp.csv").string());
+  ASSERT_TRUE(t);
+  const Marks m = marksFromResponse(*t);
+  EXPECT_NEAR(m.gm_w, std::sqrt(2.0), 2e-3);
+  EXPECT_NEAR(m.gm_db, 20 * std::log10(3.0), 0.02);
+  // gain crossover: bisection on |L(jw)| = 1
+  double lo = 0.1, hi = 2;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (std::abs(loopL(mid, 2.0)) > 1 ? lo : hi) = mid;
+  }
+  const double wc = 0.5 * (lo + hi);
+  const double pm = 90 - (std::atan(wc) + std::atan(wc / 2)) * 180 / M_PI;
+  EXPECT_NEAR(m.pm_w, wc, 2e-3 * wc);
+  EXPECT_NEAR(m.pm_deg, pm, 0.1);
+  // bandwidth: |T(jw)| = 1/sqrt(2) (DC gain 1), bisection above the resonance
+  lo = 0.1, hi = 10;
+  auto T = [](double w) {
+    const auto L = loopL(w, 2.0);
+    return std::abs(L / (1.0 + L));
+  };
+  // first crossing of -3 dB from below: scan then bisect
+  double w0 = 0.01;
+  while (20 * std::log10(T(w0 * 1.01)) >= 20 * std::log10(T(0.01)) - 3) w0 *= 1.01;
+  lo = w0, hi = w0 * 1.01;
+  const double target = 20 * std::log10(T(0.01)) - 3;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (20 * std::log10(T(mid)) >= target ? lo : hi) = mid;
+  }
+  EXPECT_NEAR(m.bw, 0.5 * (lo + hi), 3e-3 * lo);
+
+  // In a report without analysis.json the same numbers are in the table and on the figure.
+  writeFreqResp(d / "vertical_freqresp.csv", 1.0);  // k = 1: GM = 20 log10 6
+  ReportOptions o;
+  o.figures = false;
+  const ReportResult r = writeReport(d.string(), o);
+  EXPECT_EQ(r.kinds, std::vector<std::string>{"analysis"});
+  const std::string md = slurp(d / "report.md");
+  EXPECT_NE(md.find("analysis.json` is missing"), std::string::npos);
+  char gm[64];
+  std::snprintf(gm, sizeof gm, "| 9.54 at 1.41 rad/s |");
+  EXPECT_NE(md.find(gm), std::string::npos) << md;
+  EXPECT_NE(md.find("| 15.56 at 1.41 rad/s |"), std::string::npos) << md;  // 20 log10 6
+}
+
+TEST(Report, CampaignRunOverlaysControllersTunersAndIncludesTheTables) {
+  const bool gp = haveGnuplot();
+  const fs::path d = freshDir("campaign") / "paper_pso" / "r1";
+  fs::create_directories(d);
+  writeFile(d / "paper_pso.yaml", "format: tras-campaign/1\nname: paper_pso\n");
+  writeFile(d / "best_controller.yaml", "format: tras-controller/1\ncontroller: dilqrc\n");
+  {
+    std::ofstream h(d / "history.csv"), h2(d / "comparison" / "history_nlopt_seed2.csv");
+    fs::create_directories(d / "comparison");
+    h2.open(d / "comparison" / "history_nlopt_seed2.csv");
+    h << "phase,iteration,evaluations,batch_best,best_cost\n";
+    h2 << "phase,iteration,evaluations,batch_best,best_cost\n";
+    for (const char* ph : {"horizontal", "vertical"})
+      for (int i = 1; i <= 40; ++i) {
+        h << ph << "," << i << "," << 50 * i << ",9," << 3 + 1.0 / i << "\n";
+        h2 << ph << "," << i << "," << 20 * i << ",9," << 2.5 + 2.0 / i << "\n";
+      }
+  }
+  writeFile(
+      d / "journal.jsonl",
+      "{\"type\":\"header\",\"campaign\":\"paper_pso\"}\n{\"type\":\"eval\",\"status\":\"ok\"}\n"
+      "{\"type\":\"eval\",\"status\":\"failed\"}\n");
+  writeFile(d / "best.json",
+            "{\"campaign\":\"paper_pso\",\"phases\":[{\"phase\":\"horizontal\",\"cost\":3.025,"
+            "\"parameters\":{\"horizontal.Q11\":538.933,\"horizontal.R\":0.94}}]}\n");
+  writeFile(d / "tables.md", "## Table 4 (lead)\n\n| a | b |\n|---|---:|\n| x | 1.25 |\n");
+  writeClosedRun(d / "evaluation" / "paper_step" / "ccpidc_tuned", "paper-step", "ccpidc_tuned",
+                 "ccpidc", 2.0, false);
+  writeClosedRun(d / "evaluation" / "paper_step" / "dilqrc_tuned", "paper-step", "dilqrc_tuned",
+                 "dilqrc", 1.0, false);
+  writeClosedRun(d / "evaluation" / "observer" / "slow", "paper-noisy-sine", "slow", "dilqrc", 1.2,
+                 false, 0.01);
+  writeClosedRun(d / "evaluation" / "observer" / "fast", "paper-noisy-sine", "fast", "dilqrc", 0.8,
+                 false, 0.01);
+  fs::create_directories(d / "analysis");
+  writeFreqResp(d / "analysis" / "horizontal_freqresp.csv", 2.0);
+  writeFreqResp(d / "analysis" / "vertical_freqresp.csv", 1.0);
+  writeFile(d / "analysis" / "analysis.json",
+            "{\"design_file\":\"x.yaml\",\"name\":\"tuned\",\"planes\":{\"horizontal\":{"
+            "\"bandwidth\":1.234,\"margins\":{\"gain_margin_db\":9.5424,\"gm_frequency\":1.41421,"
+            "\"phase_margin_deg\":32.6,\"pm_frequency\":0.7494},\"paper\":{\"bandwidth\":1.43,"
+            "\"gain_margin_db\":14,\"phase_margin_deg\":175}}}}\n");
+
+  const ReportResult r = writeReport(d.string());
+  EXPECT_EQ(r.kinds, (std::vector<std::string>{"campaign", "analysis"}));
+  const std::string md = slurp(d / "report.md");
+  EXPECT_NE(md.find("## Table 4 (lead)\n\n| a | b |\n|---|---:|\n| x | 1.25 |\n"),
+            std::string::npos);
+  EXPECT_NE(md.find("| failed evaluations | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| horizontal | horizontal.Q11 | 538.933 | 3.025 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| history | horizontal | 40 | 2000 | 3.025 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| comparison/history_nlopt_seed2 | vertical | 40 | 800 | 2.55 |"),
+            std::string::npos)
+      << md;
+  // analysis.json values win over the sampled response; the paper's beside
+  EXPECT_NE(
+      md.find(
+          "| horizontal | 1.234 | 1.43 | 9.54 at 1.41 rad/s | 14 | 32.60 at 0.749 rad/s | 175 |"),
+      std::string::npos)
+      << md;
+  // the lead's tables.md replaces the built-in comparison in campaigns
+  EXPECT_EQ(md.find("Tables 4 and 5"), std::string::npos);
+  const std::string html = slurp(d / "report.html");
+  EXPECT_NE(html.find("<h3>Table 4 (lead)</h3>"), std::string::npos);
+  EXPECT_NE(html.find("<td style=\"text-align:right\">1.25</td>"), std::string::npos);
+  if (!gp) GTEST_SKIP() << "gnuplot is not installed: figures not checked";
+
+  // Fig. 2: both histories overlaid per phase
+  const auto conv = readDat(d / "figures" / "convergence.dat");
+  const Block* h = findBlock(conv, 2, "history");
+  const Block* n = findBlock(conv, 2, "comparison/history_nlopt_seed2");
+  ASSERT_TRUE(h && n);
+  EXPECT_DOUBLE_EQ(h->x[9], 10);
+  EXPECT_NEAR(h->y[9], 3.1, 1e-12);
+  EXPECT_NEAR(n->y[3], 3.0, 1e-12);
+  // DILQRC vs CCPIDC overlaid, DILQRC first
+  const auto resp = readDat(d / "figures" / "response_paper_step.dat");
+  const Block* dl = findBlock(resp, 1, "dilqrc_tuned: α_h");
+  const Block* cc = findBlock(resp, 1, "ccpidc_tuned: α_h");
+  ASSERT_TRUE(dl && cc);
+  EXPECT_NEAR(dl->y[200], alphaH(2.0, 1.0), 1e-9);
+  EXPECT_NEAR(cc->y[200], alphaH(2.0, 2.0), 1e-9);
+  EXPECT_LT(&*dl, &*cc);
+  // Fig. 3: fast then slow, measured and output
+  const auto obs = readDat(d / "figures" / "observer.dat");
+  const Block* fast = findBlock(obs, 1, "output α_v");
+  const Block* slow = findBlock(obs, 2, "output α_v");
+  ASSERT_TRUE(fast && slow);
+  EXPECT_NEAR(fast->y[100], alphaV(1.0, 0.8), 1e-9);
+  EXPECT_NEAR(slow->y[100], alphaV(1.0, 1.2), 1e-9);
+  // Fig. 5 with the marks from analysis.json
+  const std::string gpfile = slurp(d / "figures" / "bode_horizontal.gp");
+  EXPECT_NE(gpfile.find("bandwidth ω_b = 1.23 rad/s"), std::string::npos);
+  EXPECT_NE(gpfile.find("GM = 9.5 dB at 1.41 rad/s"), std::string::npos);
+  const FigureFile* bode = figure(r, "bode_horizontal");
+  ASSERT_TRUE(bode);
+  expectValidImages(*bode, 1000, 780);
+  for (const char* fig :
+       {"convergence", "response_paper_step", "control_paper_step", "observer", "bode_vertical"})
+    EXPECT_TRUE(figure(r, fig)) << fig;
+}
+
+TEST(Report, IdentificationRunMovesItsReportAndShowsFitsAndResiduals) {
+  const fs::path d = freshDir("identify");
+  writeFile(d / "report.md", "# Identification of inteco\n\nresult: **good**\n");
+  {
+    std::ofstream f(d / "fit_estimation.csv");
+    f << "t,alpha_h_meas,alpha_h_sim,alpha_h_res,w_v_rpm_meas,w_v_rpm_sim,w_v_rpm_res\n";
+    for (int k = 0; k < 200; ++k) {
+      const double t = 0.05 * k, m = std::sin(t), s = std::sin(t) + 0.01 * ((k % 2) ? 1 : -1);
+      f << t << "," << m << "," << s << "," << m - s << "," << 1000 + 100 * t << ","
+        << 1000 + 100 * t + 5 << ",-5\n";
+    }
+  }
+  writeFile(d / "static_fit.csv",
+            "characteristic,x,measured,fitted\nmain_thrust,0,0,0.01\nmain_thrust,1000,1,0.99\n"
+            "main_thrust,2000,4,4.02\ntail_thrust,0,0,0\ntail_thrust,1000,2,2.1\n");
+  writeFile(d / "identification.json",
+            "{\"model\":\"inteco\",\"cost\":{\"initial\":12.5,\"final\":0.25}}");
+  ReportOptions o;
+  o.svg = false;
+  const ReportResult r = writeReport(d.string(), o);
+  EXPECT_EQ(r.kinds, std::vector<std::string>{"identification"});
+  EXPECT_TRUE(fs::exists(d / "identification.md"));
+  EXPECT_EQ(slurp(d / "identification.md"), "# Identification of inteco\n\nresult: **good**\n");
+  EXPECT_TRUE(isGeneratedReport((d / "report.md").string()));
+  const std::string md = slurp(d / "report.md");
+  EXPECT_NE(md.find("result: **good**"), std::string::npos);
+  EXPECT_NE(md.find("| `cost.final` | 0.25 |"), std::string::npos) << md;
+  // RMS residual of alpha_h: 0.01 exactly; of w_v: 5
+  EXPECT_NE(md.find("| α_h | rad | 0.01 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| ω_v | rpm | 5 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("`fit_validation.csv` is missing"), std::string::npos);
+  EXPECT_NE(md.find("| main_thrust | 3 | 0.01414 |"), std::string::npos) << md;  // sqrt(6e-4/3)
+  // a second run keeps identification.md and rewrites its own report.md
+  writeReport(d.string(), o);
+  EXPECT_EQ(slurp(d / "identification.md"), "# Identification of inteco\n\nresult: **good**\n");
+  EXPECT_FALSE(fs::exists(d / "report-previous.md"));
+  if (!haveGnuplot()) GTEST_SKIP() << "gnuplot is not installed: figures not checked";
+  const auto fit = readDat(d / "figures" / "fit_estimation.dat");
+  const Block* res = findBlock(fit, 4, "residual");  // panel 4: w_v residual
+  ASSERT_TRUE(res);
+  EXPECT_DOUBLE_EQ(res->y[17], -5);
+  const FigureFile* sf = figure(r, "static_fit");
+  ASSERT_TRUE(sf);
+  ASSERT_EQ(sf->images.size(), 1u);
+  EXPECT_TRUE(decodePng(sf->images[0]).error.empty());
+}
+
+TEST(Report, OpenLoopRun) {
+  const fs::path d = freshDir("openloop");
+  {
+    std::ofstream f(d / "traces.csv");
+    f << "t,u_h,u_v,alpha_h,alpha_v,w_h_rpm,w_v_rpm,x1,x2,x3,x4,x5,x6,limits\n";
+    for (int k = 0; k <= 100; ++k)
+      f << 0.1 * k << ",0.1,0.3," << 0.01 * k << ",0.2,-500," << 10 * k << ",0,0,0,0,0,0,0\n";
+  }
+  writeFile(d / "summary.json",
+            "{\"scenario\":\"openloop-default\",\"model\":\"inteco\",\"alpha_h_rad\":{\"min\":0,"
+            "\"max\":1,\"final\":1},\"samples_at_limit\":{\"pitch end stop\":3}}");
+  ReportOptions o;
+  o.svg = false;
+  const ReportResult r = writeReport(d.string(), o);
+  EXPECT_EQ(r.kinds, std::vector<std::string>{"open-loop"});
+  const std::string md = slurp(d / "report.md");
+  EXPECT_NE(md.find("| pitch end stop | 3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("no `inputs/` folder"), std::string::npos);
+  if (!haveGnuplot()) return;
+  const auto b = readDat(d / "figures" / "openloop.dat");
+  const Block* w = findBlock(b, 3, "ω_v (main rotor)");
+  ASSERT_TRUE(w);
+  EXPECT_DOUBLE_EQ(w->y[42], 420);
+}
+
+TEST(Report, NotARunDirectoryIsAnInputError) {
+  EXPECT_THROW(writeReport("/nonexistent/run/dir"), InputError);
+  const fs::path d = freshDir("empty");
+  writeFile(d / "notes.txt", "nothing");
+  try {
+    writeReport(d.string());
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("traces.csv"), std::string::npos);
+  }
+  EXPECT_FALSE(fs::exists(d / "report.md"));
+}
+
+TEST(Report, MarkdownToHtml) {
+  const std::string h = markdownToHtml(
+      "# Title\n\nSome `a|b` and **bold** <x>.\n\n| col | n |\n|:---|---:|\n| a | 1.5 |\n| `p|q` | "
+      "2 |\n\n"
+      "- one\n- two\n  cont.\n\n```\nx < y\n```\n",
+      3, "");
+  EXPECT_NE(h.find("<h3>Title</h3>"), std::string::npos) << h;
+  EXPECT_NE(h.find("<code>a|b</code> and <strong>bold</strong> &lt;x&gt;."), std::string::npos)
+      << h;
+  EXPECT_NE(h.find("<th style=\"text-align:right\">n</th>"), std::string::npos) << h;
+  EXPECT_NE(h.find("<td style=\"text-align:right\">1.5</td>"), std::string::npos) << h;
+  EXPECT_NE(h.find("<td><code>p|q</code></td>"), std::string::npos) << h;
+  EXPECT_NE(h.find("<li>two cont.</li>"), std::string::npos) << h;
+  EXPECT_NE(h.find("<pre><code>x &lt; y\n</code></pre>"), std::string::npos) << h;
+  EXPECT_EQ(base64("Man"), "TWFu");
+  EXPECT_EQ(base64("Ma"), "TWE=");
+  EXPECT_EQ(base64("M"), "TQ==");
+}
+
+TEST(Report, PaperTables) {
+  EXPECT_EQ(paperExperiment("paper-step"), "step");
+  EXPECT_EQ(paperExperiment("paper_disturbance"), "disturbance");
+  EXPECT_EQ(paperExperiment("paper-noisy-sine"), "");
+  const auto t = paperTable("disturbance", "dilqrc");
+  ASSERT_TRUE(t);
+  ASSERT_EQ(t->rows.size(), 3u);
+  EXPECT_DOUBLE_EQ(t->rows[2].horizontal, 199.71);                          // Table 7 DILQRC TV
+  EXPECT_DOUBLE_EQ(paperTable("step", "ccpidc")->rows[2].vertical, 62.09);  // Table 4 OV
+  EXPECT_FALSE(paperTable("step", "lqg"));
+}
+
+}  // namespace
+}  // namespace tras::report
+
+namespace tras::report {
+namespace {
+using namespace tras::report::test;
+
+TEST(Report, LongSeriesAreThinnedInTheDataFile) {
+  const fs::path d = freshDir("thin");
+  FigureSpec f;
+  f.name = "long";
+  f.title = "long";
+  Panel p;
+  p.title = "p";
+  Series s;
+  s.title = "s";
+  for (int i = 0; i <= 50000; ++i) s.x.push_back(i), s.y.push_back(0.5 * i);
+  p.series.push_back(s);
+  f.panels.push_back(p);
+  const FigureFile ff = drawFigure(Gnuplot{}, d.string(), f, true, true, nullptr);
+  EXPECT_TRUE(ff.images.empty());  // no gnuplot given: script and data only
+  EXPECT_TRUE(fs::exists(ff.script));
+  const auto b = readDat(ff.data);
+  ASSERT_EQ(b.size(), 1u);
+  ASSERT_EQ(b[0].x.size(), 16667u);  // every 3rd of 50001
+  EXPECT_DOUBLE_EQ(b[0].x[1000], 3000);
+  EXPECT_DOUBLE_EQ(b[0].y[16666], 0.5 * 49998);
+}
+
+}  // namespace
+}  // namespace tras::report
