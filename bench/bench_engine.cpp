@@ -27,9 +27,10 @@ Fixture& fixture() {
 void BM_FullEvaluation(benchmark::State& st) {
   Fixture& f = fixture();
   const engine::PreparedScenario p = engine::prepare(f.s, /*record_full=*/false);
+  engine::Evaluation ev;  // reused, as each campaign thread does
   for (auto _ : st) {
     const engine::BuiltController bc = engine::buildController(f.c);
-    engine::Evaluation ev = engine::evaluate(p, bc.controller);
+    engine::evaluate(p, bc.controller, ev);
     benchmark::DoNotOptimize(ev.horizontal.iae);
   }
   st.counters["ns_per_step"] =

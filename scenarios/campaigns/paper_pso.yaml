@@ -1,7 +1,8 @@
 # The paper's tuning (Al-Haddad & Wahid, section 4, Table 2, Eq. 23): PSO with 50 particles x
 # 100 iterations per plane, decoupled (the horizontal plane first with the vertical at its base
 # settings, then the vertical with the horizontal at its tuned value), cost F = ST + OV of the
-# plane being tuned, on the step scenario. The search is the paper's (Q11, R) per plane, in log
+# plane being tuned, on the step scenario (its 12 s tuning cut, paper_step_tuning.yaml). The
+# search is the paper's (Q11, R) per plane, in log
 # scale around Table 3 (horizontal 538.933 / 0.94, vertical 6097.30 / 0.16), one decade each
 # way. Note: LQR gains depend on Q11/R only (q_i = Q11, paper convention), so this 2-D search is
 # a 1-D ridge; paper_pso_ratio.yaml searches without that redundancy.
@@ -9,7 +10,7 @@ format: tras-campaign/1
 name: paper_pso
 description: PSO 50 x 100 per plane on (Q11, R), decoupled, Eq. 23, paper step scenario
 scenarios:
-  - {file: ../paper_step.yaml, weight: 1}        # relative to this file
+  - {file: ../paper_step_tuning.yaml, weight: 1}   # relative to this file (12 s step)
 controller:
   base: ../controllers/dilqrc_paper.yaml         # Table 3 design, observers 5x / 0.25x, Kb = 1
 mode: decoupled                                  # decoupled | joint (one search, both planes)

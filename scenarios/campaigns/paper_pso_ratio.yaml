@@ -6,7 +6,7 @@ format: tras-campaign/1
 name: paper_pso_ratio
 description: PSO 50 x 100 per plane on log10(Q11/R), q_i/Q11, observer factor; decoupled, Eq. 23
 scenarios:
-  - {file: ../paper_step.yaml, weight: 1}
+  - {file: ../paper_step_tuning.yaml, weight: 1}
 controller:
   base: ../controllers/dilqrc_paper.yaml
 mode: decoupled

@@ -14,6 +14,7 @@
 #include "config/design_file.hpp"
 #include "control/analysis.hpp"
 #include "control/closed_loop.hpp"
+#include "engine/run_files.hpp"
 #include "util/error.hpp"
 
 namespace tras::cli {
@@ -28,129 +29,34 @@ struct Options {
   bool json = false;
 };
 
-/// The paper's §7 values (their estimates from MATLAB linear analysis of their loops).
-struct PaperValues {
-  double bw, gm_db, pm_deg;
-};
-PaperValues paperValues(model::Plane p) {
-  return p == model::Plane::Horizontal ? PaperValues{1.43, 14.0, 175.0}
-                                       : PaperValues{1.35, 15.0, 151.0};
-}
-
-nlohmann::json marginsJson(const control::Margins& m) {
-  return {{"gain_margin_db", num(m.gain_margin_db)},
-          {"gm_frequency", num(m.gm_frequency)},
-          {"phase_margin_deg", num(m.phase_margin_deg)},
-          {"pm_frequency", num(m.pm_frequency)}};
-}
-
-nlohmann::json dampJson(const std::vector<control::DampInfo>& d) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& e : d)
-    a.push_back({{"re", e.pole.real()}, {"im", e.pole.imag()}, {"wn", e.wn}, {"zeta", e.zeta}});
-  return a;
-}
-
-std::string convention(const control::PlaneDesignSpec& s) {
-  char b[96];
-  if (s.integral == control::IntegralWeight::Paper)
-    std::snprintf(b, sizeof b, "paper (q_i = Q11 = %g)", s.Q(0, 0));
-  else
-    std::snprintf(b, sizeof b, "explicit (q_i = %g)", s.q_i);
-  return b;
-}
-
-std::string observer(const control::ObserverSpec& o) {
-  switch (o.kind) {
-    case control::ObserverSpec::Kind::Factor: {
-      char b[80];
-      std::snprintf(b, sizeof b, "factor %g x eig(A - B K)", o.factor);
-      return b;
-    }
-    case control::ObserverSpec::Kind::Poles:
-      return "explicit poles";
-    case control::ObserverSpec::Kind::Kalman:
-      return "Kalman (lqe)";
-  }
-  return "";
-}
-
 void printMargins(const char* what, const control::Margins& m) {
   std::printf("  %-34s GM %7.2f dB at %8.4g rad/s, PM %7.2f deg at %8.4g rad/s\n", what,
               m.gain_margin_db, m.gm_frequency, m.phase_margin_deg, m.pm_frequency);
 }
 
-/// w, |L| dB, arg L deg, |T| dB, arg T deg on 0.01 .. 100 rad/s (the paper's range).
-void writeFrequencyResponse(const fs::path& path, const PlaneDesign& d) {
-  const int n = 401;
-  Eigen::VectorXd w(n);
-  for (int i = 0; i < n; ++i) w[i] = std::pow(10.0, -2.0 + 4.0 * i / (n - 1));
-  const auto l = control::bode(d.loop.A, d.loop.B, d.loop.C, d.loop.D, w);
-  const auto& c = d.closed_loop;
-  const auto t = control::bode(c.A, c.B, c.C, c.D, w);
-  std::ofstream f(path);
-  if (!f) throw InputError(path.string(), "", "cannot write the frequency response");
-  f << "w_rad_s,loop_mag_db,loop_phase_deg,closed_loop_mag_db,closed_loop_phase_deg\n";
-  f.precision(10);
-  for (int i = 0; i < n; ++i)
-    f << w[i] << "," << l.mag_db[i] << "," << l.phase_deg[i] << "," << t.mag_db[i] << ","
-      << t.phase_deg[i] << "\n";
-}
-
 int analyzeFile(const Options& o) {
   const config::DesignFile df = config::loadDesignFile(o.file);
-  const std::vector<PlaneDesign> designs = config::designAll(df);
   const fs::path dir =
       o.out.empty() ? fs::path("results") / ("analyze-" + df.name) : fs::path(o.out);
-  fs::create_directories(dir);
-  nlohmann::json j;
-  j["design_file"] = o.file;
-  j["name"] = df.name;
-  j["output_dir"] = dir.string();
-  j["paper_values_note"] =
-      "paper section 7: estimates from MATLAB/Simulink linear analysis of their loops";
-  if (!o.json) {
-    std::printf("design %s (%s)\n", df.name.c_str(), o.file.c_str());
-    if (!df.description.empty()) std::printf("%s\n", df.description.c_str());
+  if (o.json) {
+    std::cout << engine::analyzeDesign(df, dir).dump(2) << "\n";
+    return 0;
   }
+  const std::vector<PlaneDesign> designs = config::designAll(df);
+  fs::create_directories(dir);
+  std::printf("design %s (%s)\n", df.name.c_str(), o.file.c_str());
+  if (!df.description.empty()) std::printf("%s\n", df.description.c_str());
   for (std::size_t i = 0; i < designs.size(); ++i) {
     const config::PlaneDesignEntry& e = df.planes[i];
     const PlaneDesign& d = designs[i];
     const PlaneAnalysis a = control::analyzePlane(d);
-    const PaperValues pv = paperValues(e.plane);
+    const engine::PaperSection7 pv = engine::paperSection7(e.plane);
     const fs::path csv = dir / (e.key + "_freqresp.csv");
-    writeFrequencyResponse(csv, d);
-    if (o.json) {
-      nlohmann::json p;
-      p["plant"] = e.plant_source;
-      p["integral"] = convention(d.spec);
-      p["observer"] = observer(d.spec.observer);
-      p["Ts"] = d.spec.Ts;
-      p["K"] = matrixJson(d.K);
-      p["Ke"] = d.Ke;
-      p["L"] = matrixJson(d.L);
-      p["closed_loop_eigenvalues"] = dampJson(a.damp);
-      p["stable"] = a.stable;
-      p["sampled"] = {{"spectral_radius", a.spectral_radius},
-                      {"stable", a.sampled_stable},
-                      {"eigenvalues", dampJson(a.damp_sampled)},
-                      {"margins", marginsJson(a.margins_sampled)}};
-      p["margins"] = marginsJson(a.margins);
-      p["margins_state_feedback"] = marginsJson(a.margins_state_feedback);
-      p["bandwidth"] = num(a.bandwidth);
-      p["step"] = {
-          {"rise_time", num(a.step.rise_time)}, {"settling_time", num(a.step.settling_time)},
-          {"overshoot", num(a.step.overshoot)}, {"peak", num(a.step.peak)},
-          {"peak_time", num(a.step.peak_time)}, {"final_value", num(a.step.final_value)}};
-      p["paper"] = {
-          {"bandwidth", pv.bw}, {"gain_margin_db", pv.gm_db}, {"phase_margin_deg", pv.pm_deg}};
-      p["frequency_response_csv"] = csv.string();
-      j["planes"][e.key] = p;
-      continue;
-    }
+    engine::writeFrequencyResponse(csv, d);
     std::printf("\n== %s plane: %s\n", e.key.c_str(), e.plant_source.c_str());
-    std::printf("  integral %s, R = %g, observer %s, Ts = %g s\n", convention(d.spec).c_str(),
-                d.spec.R, observer(d.spec.observer).c_str(), d.spec.Ts);
+    std::printf("  integral %s, R = %g, observer %s, Ts = %g s\n",
+                engine::integralConvention(d.spec).c_str(), d.spec.R,
+                engine::observerText(d.spec.observer).c_str(), d.spec.Ts);
     printRow("K", d.K);
     std::printf("  K_e  = %.6g   (u = -K xhat + K_e x_a, x_a' = r - y)\n", d.Ke);
     printRow("L'", d.L.transpose());
@@ -177,12 +83,9 @@ int analyzeFile(const Options& o) {
                 pv.pm_deg);
     std::printf("  frequency response: %s\n", csv.string().c_str());
   }
-  if (o.json)
-    std::cout << j.dump(2) << "\n";
-  else
-    std::printf(
-        "\n(*) the paper's estimates from MATLAB/Simulink linear analysis of their loops (their\n"
-        "    loop-opening point is not stated); ours: the loop broken at the plant input.\n");
+  std::printf(
+      "\n(*) the paper's estimates from MATLAB/Simulink linear analysis of their loops (their\n"
+      "    loop-opening point is not stated); ours: the loop broken at the plant input.\n");
   return 0;
 }
 

@@ -12,6 +12,7 @@
 #include "config/controller_file.hpp"
 #include "config/scenario.hpp"
 #include "engine/evaluate.hpp"
+#include "engine/run_files.hpp"
 #include "sim/open_loop.hpp"
 #include "util/error.hpp"
 
@@ -51,33 +52,6 @@ void writeTraces(const std::string& path, const sim::Trace& tr) {
   }
 }
 
-void copyInput(const std::string& file, const fs::path& dir) {
-  fs::copy_file(file, dir / "inputs" / fs::path(file).filename(),
-                fs::copy_options::overwrite_existing);
-}
-
-nlohmann::json metricsJson(const metrics::PlaneMetrics& m) {
-  return {{"valid", m.valid},
-          {"failure", m.failure},
-          {"risen", m.risen},
-          {"settled", m.settled},
-          {"rise_time_s", m.rise_time},
-          {"settling_time_s", m.settling_time},
-          {"overshoot_pct", m.overshoot},
-          {"undershoot_pct", m.undershoot},
-          {"peak", m.peak},
-          {"peak_time_s", m.peak_time},
-          {"steady_state_error", m.steady_state_error},
-          {"iae", m.iae},
-          {"ise", m.ise},
-          {"itae", m.itae},
-          {"iac", m.iac},
-          {"tv", m.tv},
-          {"u_max", m.u_max},
-          {"sat_fraction", m.sat_fraction},
-          {"cost_st_plus_ov", metrics::cost(m)}};
-}
-
 int simulateClosedLoop(const Options& o, const config::Scenario& s) {
   if (o.controller.empty())
     throw InputError(o.scenario, "reference",
@@ -95,59 +69,7 @@ int simulateClosedLoop(const Options& o, const config::Scenario& s) {
 
   const fs::path dir =
       o.out.empty() ? fs::path("results") / (s.name + "__" + cf.name) : fs::path(o.out);
-  fs::create_directories(dir / "inputs");
-  {
-    std::ofstream f(dir / "traces.csv");
-    if (!f) throw InputError((dir / "traces.csv").string(), "", "cannot write file");
-    f << "t,r_h,r_v,alpha_h,alpha_v,alpha_h_meas,alpha_v_meas,w_h_rpm,w_v_rpm,x1,x2,x3,x4,x5,x6,"
-         "u_h,u_v,u_h_sat,u_v_sat,u_h_plant,u_v_plant,xhat1,xhat2,xhat3,xhat4,xhat5,xhat6,"
-         "xa_h,xa_v,limits\n";
-    char buf[1024];
-    for (std::size_t k = 0; k < tr.t.size(); ++k) {
-      const auto& x = tr.x[k];
-      const auto& e = tr.est[k];
-      const auto& ym = tr.y_meas[k];
-      std::snprintf(buf, sizeof buf,
-                    "%.6f,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
-                    "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
-                    "%.10g,%.10g,%.10g,%.10g,%u\n",
-                    tr.t[k], tr.r[k][0], tr.r[k][1], tr.y_seen[k][0], tr.y_seen[k][1], ym[0], ym[1],
-                    ym[2], ym[3], x[0], x[1], x[2], x[3], x[4], x[5], tr.u[k][0], tr.u[k][1],
-                    tr.u_sat[k][0], tr.u_sat[k][1], tr.u_plant[k][0], tr.u_plant[k][1], e.x_hat[0],
-                    e.x_hat[1], e.x_hat[2], e.x_hat[3], e.x_hat[4], e.x_hat[5], e.x_a[0], e.x_a[1],
-                    tr.flags[k]);
-      f << buf;
-    }
-  }
-  nlohmann::json j;
-  j["scenario"] = s.name;
-  j["controller"] = cf.name;
-  j["model"] = s.model.kind();
-  j["failed"] = ev.failed;
-  j["failure"] = ev.failure;
-  j["penalty"] = ev.penalty;
-  j["settling_band"] = s.closed.settling_band;
-  j["settling_convention"] = s.closed.settling_measured_final ? "measured_final" : "reference";
-  j["horizontal"] = metricsJson(ev.horizontal);
-  j["vertical"] = metricsJson(ev.vertical);
-  j["wall_time_s"] = wall;
-  std::ofstream(dir / "metrics.json") << j.dump(2) << "\n";
-  {
-    std::ofstream f(dir / "metrics.csv");
-    f << "plane,rise_time_s,settling_time_s,overshoot_pct,iae,ise,itae,iac,tv,u_max,"
-         "sat_fraction,settled\n";
-    for (int p = 0; p < 2; ++p) {
-      const auto& m = p == 0 ? ev.horizontal : ev.vertical;
-      f << (p == 0 ? "horizontal" : "vertical") << ',' << m.rise_time << ',' << m.settling_time
-        << ',' << m.overshoot << ',' << m.iae << ',' << m.ise << ',' << m.itae << ',' << m.iac
-        << ',' << m.tv << ',' << m.u_max << ',' << m.sat_fraction << ',' << m.settled << "\n";
-    }
-  }
-  copyInput(s.file, dir);
-  copyInput(s.model_file, dir);
-  copyInput(cf.file, dir);
-  if (cf.kind == config::ControllerFile::Kind::Dilqrc) copyInput(cf.dilqrc.design_file, dir);
-
+  engine::writeClosedLoopRun(dir, s, cf, ev, wall);
   if (!o.quiet) {
     std::printf("scenario %s, controller %s (%s), %s model, %s, Ts = %g s, %g s, %.1f ms wall\n",
                 s.name.c_str(), cf.name.c_str(),

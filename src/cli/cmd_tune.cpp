@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "engine/assessment.hpp"
 #include "engine/campaign.hpp"
 #include "util/error.hpp"
 
@@ -28,6 +29,7 @@ struct Options {
   int threads = -1;
   bool resume = false;
   bool quiet = false;
+  bool no_assess = false;
 };
 
 std::atomic<bool> g_interrupted{false};
@@ -204,6 +206,40 @@ int tune(const Options& o) {
     return 130;
   }
   if (!o.quiet) printSummary(c, res, prog);
+  if (!c.assess.enabled || o.no_assess) return 0;
+
+  // Assessment: baselines (tuned here if they are campaigns), evaluation, paper tables.
+  engine::AssessOptions ao;
+  ao.threads = o.threads;
+  ao.resume = o.resume;
+  ao.after_batch = [show](const engine::BatchReport& r) {
+    if (show) {
+      std::fprintf(stderr, "\rbaseline %-10s iteration %4zu  evaluations %6zu  best %12.6g\033[K",
+                   engine::phaseName(r.phase), r.iteration, r.evaluations, r.best_cost);
+      std::fflush(stderr);
+    }
+    return !g_interrupted.load();
+  };
+  engine::AssessmentResult ar;
+  {
+    SigintGuard guard;
+    ar = engine::assess(c, res, ao);
+    if (show) std::fputs("\r\033[K", stderr);
+  }
+  if (ar.interrupted) {
+    const std::string id = fs::path(res.run_dir).filename().string();
+    std::fprintf(stderr, "interrupted; resume with: tras tune %s --run %s --resume\n",
+                 o.campaign.c_str(), id.c_str());
+    return 130;
+  }
+  if (!o.quiet) {
+    std::printf("\n%s", ar.tables_markdown.c_str());
+    std::printf(
+        "assessment: %zu runs, %.2f s wall; wrote tables.md, tables.json, evaluation/, "
+        "analysis/%s in %s\n",
+        ar.runs.size(), ar.seconds, c.assess.baselines.empty() ? "" : ", baselines/",
+        res.run_dir.c_str());
+  }
   return 0;
 }
 
@@ -227,6 +263,11 @@ void addTuneCommand(CLI::App& app, std::function<int()>& run) {
       "  history.csv           per batch: phase, iteration, evaluations, batch best, best cost\n"
       "  best.json             per phase the best parameters and cost, the tuned parameter set\n"
       "  best_controller.yaml  the tuned controller (+ best_design.yaml for DILQRC)\n"
+      "A campaign with an `assess:` section (e.g. scenarios/campaigns/paper.yaml, the default\n"
+      "campaign) then tunes its baseline campaigns into baselines/, runs the tuned controller\n"
+      "and the baselines on the assessment scenarios (evaluation/<scenario>/<controller>/),\n"
+      "analyses the tuned design (analysis/) and prints the paper's Tables 3-7 next to ours\n"
+      "(tables.md, tables.json); --no-assess skips it.\n"
       "The run id defaults to a timestamp (YYYYmmdd-HHMMSS); an existing run id is refused\n"
       "unless --resume is given.\n"
       "Resume: --run ID --resume continues that run: the journal must have been written for the\n"
@@ -244,6 +285,8 @@ void addTuneCommand(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::NonNegativeNumber);
   c->add_option("--out", o.out, "results root (default results)");
   c->add_flag("--quiet,-q", o.quiet, "print nothing but errors");
+  c->add_flag("--no-assess", o.no_assess,
+              "skip the campaign's assess section (baselines, evaluation, paper tables)");
   c->callback([&run] { run = [] { return tune(o); }; });
 }
 

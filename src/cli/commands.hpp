@@ -11,5 +11,6 @@ void addLinearizeCommand(CLI::App& app, std::function<int()>& run);
 void addSimulateCommand(CLI::App& app, std::function<int()>& run);
 void addAnalyzeCommand(CLI::App& app, std::function<int()>& run);
 void addTuneCommand(CLI::App& app, std::function<int()>& run);
+void addCompareCommand(CLI::App& app, std::function<int()>& run);
 
 }  // namespace tras::cli

@@ -5,20 +5,6 @@
 
 namespace tras::cli {
 
-nlohmann::json num(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
-
-nlohmann::json matrixJson(const Eigen::MatrixXd& M) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < M.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < M.cols(); ++c) row.push_back(M(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 void printMatrix(const char* name, const Eigen::MatrixXd& M) {
   std::printf("%s =\n", name);
   for (int r = 0; r < M.rows(); ++r) {

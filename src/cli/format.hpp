@@ -3,13 +3,12 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "engine/run_files.hpp"
+
 namespace tras::cli {
 
-/// `v` as a JSON number, or null if it is not finite (JSON has no Inf/NaN).
-nlohmann::json num(double v);
-
-/// A matrix as a JSON array of rows.
-nlohmann::json matrixJson(const Eigen::MatrixXd& M);
+using engine::matrixJson;  // JSON helpers live with the run files
+using engine::num;
 
 /// "name =" followed by one indented line of "%12.6g" entries per row.
 void printMatrix(const char* name, const Eigen::MatrixXd& M);

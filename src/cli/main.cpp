@@ -2,22 +2,11 @@
 // (a malformed file, option or an infeasible request), 1 internal error.
 #include <CLI/CLI.hpp>
 #include <iostream>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 
 #include "cli/commands.hpp"
 #include "util/error.hpp"
 
 int main(int argc, char** argv) {
-#if defined(__GLIBC__)
-  // Every candidate evaluation allocates its trace buffers (~0.1-0.7 MB) up front. glibc serves
-  // blocks above 128 KiB with mmap and returns them with munmap, so each evaluation paid for
-  // fresh, zeroed pages: in a campaign that was over half the wall time (sys time). Keep such
-  // blocks on the heap and reuse them instead.
-  mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
-  mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
-#endif
   CLI::App app{
       "tras - tuning workbench for the INTECO Two Rotor Aero-dynamical System (TRAS).\n"
       "Plant models, linearisation and simulation; see README.md for the workflow.\n"
@@ -30,6 +19,7 @@ int main(int argc, char** argv) {
   tras::cli::addSimulateCommand(app, run);
   tras::cli::addAnalyzeCommand(app, run);
   tras::cli::addTuneCommand(app, run);
+  tras::cli::addCompareCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -62,7 +62,7 @@ SearchParameter parameter(const Node& n, ControllerFile::Kind kind) {
 }
 
 Objective objective(const Node& n) {
-  n.allowOnly({"metric", "aggregate", "failure_penalty"});
+  n.allowOnly({"metric", "aggregate", "failure_penalty", "unsettled_penalty"});
   Objective o;
   if (n.has("metric")) {
     const Node m = n["metric"];
@@ -94,6 +94,11 @@ Objective objective(const Node& n) {
     o.failure_penalty = n["failure_penalty"].number();
     if (!(o.failure_penalty > 0)) n["failure_penalty"].fail("expected a positive penalty");
   }
+  if (n.has("unsettled_penalty")) {
+    o.unsettled_penalty = n["unsettled_penalty"].number();
+    if (!(o.unsettled_penalty >= 0))
+      n["unsettled_penalty"].fail("expected a non-negative penalty");
+  }
   return o;
 }
 
@@ -111,10 +116,73 @@ std::vector<std::string> parameterNames(ControllerFile::Kind kind) {
   return v;
 }
 
+namespace {
+std::string existingFile(const Node& n, const std::string& file, const char* what) {
+  const std::string path = resolvePath(file, n.string());
+  if (!std::filesystem::is_regular_file(path))
+    n.fail(std::string("expected an existing ") + what + " file, '" + path + "' not found");
+  return path;
+}
+
+Assessment assessment(const Node& a, const std::string& file) {
+  a.allowOnly({"label", "paper_label", "scenarios", "baselines", "observer_study", "paper"});
+  Assessment r;
+  r.enabled = true;
+  if (a.has("label")) r.label = a["label"].string();
+  if (a.has("paper_label")) r.paper = a["paper_label"].string();
+  const Node sc = a["scenarios"];
+  if (!sc.isSequence() || sc.size() == 0) sc.fail("expected a non-empty list of {file, paper}");
+  for (std::size_t i = 0; i < sc.size(); ++i) {
+    const Node s = sc.at(i);
+    s.allowOnly({"file", "paper"});
+    AssessScenario as;
+    as.file = existingFile(s["file"], file, "scenario");
+    if (s.has("paper")) as.paper = s["paper"].string();
+    as.scenario = loadScenario(as.file);
+    if (as.scenario.open_loop) s["file"].fail("expected a closed-loop scenario (reference:)");
+    r.scenarios.push_back(std::move(as));
+  }
+  if (a.has("baselines")) {
+    const Node bl = a["baselines"];
+    if (!bl.isSequence()) bl.fail("expected a list of {label, controller | campaign, paper}");
+    for (std::size_t i = 0; i < bl.size(); ++i) {
+      const Node b = bl.at(i);
+      b.allowOnly({"label", "controller", "campaign", "paper"});
+      AssessBaseline ab;
+      ab.label = b["label"].string();
+      if (b.has("controller") == b.has("campaign"))
+        b.fail("expected exactly one of controller: FILE or campaign: FILE");
+      if (b.has("controller"))
+        ab.controller_file = existingFile(b["controller"], file, "controller");
+      else
+        ab.campaign_file = existingFile(b["campaign"], file, "campaign");
+      if (b.has("paper")) ab.paper = b["paper"].string();
+      for (const auto& other : r.baselines)
+        if (other.label == ab.label || ab.label == r.label)
+          b["label"].fail("expected a label not used by another controller");
+      r.baselines.push_back(std::move(ab));
+    }
+  }
+  if (a.has("observer_study")) {
+    const Node o = a["observer_study"];
+    o.allowOnly({"scenario", "fast", "slow"});
+    r.observer_scenario = existingFile(o["scenario"], file, "scenario");
+    r.observer_study = loadScenario(r.observer_scenario);
+    if (r.observer_study.open_loop) o["scenario"].fail("expected a closed-loop scenario");
+    if (o.has("fast")) r.observer_fast = o["fast"].number();
+    if (o.has("slow")) r.observer_slow = o["slow"].number();
+    if (!(r.observer_fast > 0) || !(r.observer_slow > 0))
+      o.fail("expected positive observer factors fast and slow");
+  }
+  if (a.has("paper")) r.paper_file = existingFile(a["paper"], file, "paper tables");
+  return r;
+}
+}  // namespace
+
 CampaignFile loadCampaignFile(const std::string& file) {
   const Node root = Node::loadFile(file);
   root.allowOnly({"format", "name", "description", "scenarios", "controller", "mode", "search",
-                  "objective", "tuner", "budget", "seed", "threads"});
+                  "objective", "tuner", "budget", "seed", "threads", "assess"});
   if (root["format"].string() != "tras-campaign/1") root["format"].fail("expected tras-campaign/1");
   CampaignFile c;
   c.file = file;
@@ -208,6 +276,7 @@ CampaignFile loadCampaignFile(const std::string& file) {
     c.threads = root["threads"].integer();
     if (c.threads < 0) root["threads"].fail("expected a non-negative thread count (0: all cores)");
   }
+  if (root.has("assess")) c.assess = assessment(root["assess"], file);
   return c;
 }
 

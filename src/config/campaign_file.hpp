@@ -11,9 +11,14 @@
 //                                        search, cost = sum of both planes' costs
 //   search: [{name, lower, upper, scale: linear | log}]
 //   objective: {metric: st_plus_ov | {weighted: {iae, st, ov, tv, iac}},
-//               aggregate: sum | mean | max, failure_penalty}
+//               aggregate: sum | mean | max, failure_penalty, unsettled_penalty}
 //   tuner: {name, options: {key: number}}
 //   budget (evaluations; per plane in decoupled mode), seed, threads (0 = all cores)
+//   assess (optional): after tuning, the tuned controller (`label`) and baselines are run
+//     on `scenarios` [{file, paper}] (paper: the experiment key in the paper tables file);
+//     baselines [{label, controller | campaign, paper}] (a campaign baseline is tuned in the
+//     same run); observer_study {scenario, fast, slow} (observer factors, both planes);
+//     paper: a tras-paper-tables/1 file printed next to the results.
 //
 // Parameter names (parameterNames()): DILQRC per plane ("horizontal." / "vertical.") Q11, Q22,
 // Q33, R, q_i (sets the integral convention to explicit), observer_factor (observer poles =
@@ -56,11 +61,36 @@ struct Objective {
   double w_iae = 0, w_st = 0, w_ov = 0, w_tv = 0, w_iac = 0;  ///< Weighted only
   enum class Aggregate { Sum, Mean, Max } aggregate = Aggregate::Sum;
   double failure_penalty = 1000.0;  ///< engine::kFailurePenalty unless given (> 0)
+  /// Added to a plane's cost when it does not settle within the run (its ST is then the run
+  /// length, which alone can make "never settle, never overshoot" look good under Eq. 23).
+  double unsettled_penalty = 0.0;
 };
 
 struct TunerChoice {
   std::string name;
   std::map<std::string, double> options;
+};
+
+struct AssessScenario {
+  std::string file;   ///< resolved path
+  std::string paper;  ///< experiment key in the paper tables ("" = none)
+  Scenario scenario;
+};
+struct AssessBaseline {
+  std::string label;
+  std::string controller_file;  ///< a fixed controller, or
+  std::string campaign_file;    ///< a campaign tuned in the same run (its best is used)
+  std::string paper;            ///< controller key in the paper tables ("" = none)
+};
+struct Assessment {
+  bool enabled = false;
+  std::string label = "DILQRC", paper = "DILQRC";  ///< the tuned controller's
+  std::vector<AssessScenario> scenarios;
+  std::vector<AssessBaseline> baselines;
+  std::string observer_scenario;  ///< "" = no observer study
+  Scenario observer_study;
+  double observer_fast = 5, observer_slow = 0.25;
+  std::string paper_file;  ///< "" = no paper comparison
 };
 
 struct CampaignFile {
@@ -76,6 +106,7 @@ struct CampaignFile {
   std::size_t budget = 0;
   std::uint64_t seed = 1;
   int threads = 0;  ///< 0: all cores
+  Assessment assess;
 };
 
 /// Reads and validates a campaign file (scenarios and base controller included); defects are

@@ -12,6 +12,7 @@
 #include "engine/batch.hpp"
 #include "engine/journal.hpp"
 #include "util/error.hpp"
+#include "util/names.hpp"
 
 namespace tras::engine {
 namespace fs = std::filesystem;
@@ -25,15 +26,6 @@ tuners::Settings settingsOf(const config::CampaignFile& c) {
   s.seed = c.seed;
   s.options = c.tuner.options;
   return s;
-}
-
-std::string timestamp() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", &tm);
-  return buf;
 }
 
 json planeJson(const PlaneSummary& p) {
@@ -266,7 +258,7 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
   if (o.resume && o.run_id.empty())
     throw InputError(c.file, "", "resume needs the run id of the run to continue");
   const fs::path dir =
-      fs::path(o.results_root) / c.name / (o.run_id.empty() ? timestamp() : o.run_id);
+      fs::path(o.results_root) / c.name / (o.run_id.empty() ? util::timestamp() : o.run_id);
   const fs::path jpath = dir / "journal.jsonl";
   const std::string hash = hex64(fnv1a64(c.text));
 

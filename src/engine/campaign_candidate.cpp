@@ -13,10 +13,14 @@ using config::ControllerFile;
 
 double planeCost(const metrics::PlaneMetrics& m, const config::Objective& o) {
   const double invalid = 2.0 * o.failure_penalty;
-  if (o.metric == config::Objective::Metric::StPlusOv) return metrics::cost(m, invalid);
   if (!m.valid) return invalid;
+  const double extra = m.settled ? 0.0 : o.unsettled_penalty;
+  if (o.metric == config::Objective::Metric::StPlusOv) {
+    const double c = metrics::cost(m, invalid);
+    return c == invalid ? c : c + extra;
+  }
   const double c = o.w_iae * m.iae + o.w_st * m.settling_time + o.w_ov * m.overshoot +
-                   o.w_tv * m.tv + o.w_iac * m.iac;
+                   o.w_tv * m.tv + o.w_iac * m.iac + extra;
   return std::isfinite(c) ? c : invalid;
 }
 
@@ -156,7 +160,10 @@ ScenarioScore scoreScenario(const PreparedScenario& s, const AnyController& cont
                             const config::Objective& o, Phase phase) {
   ScenarioScore r;
   try {
-    const Evaluation ev = evaluate(s, controller);
+    // One reusable evaluation per thread: its trace buffers are allocated once per thread,
+    // not per candidate (values do not depend on the reuse).
+    thread_local Evaluation ev;
+    evaluate(s, controller, ev);
     r.horizontal = summary(ev.horizontal);
     r.vertical = summary(ev.vertical);
     if (ev.failed) {

@@ -16,9 +16,11 @@ metrics::Options metricOptions(const config::Scenario& s) {
 
 namespace {
 metrics::PlaneMetrics planeMetrics(const sim::ClosedLoopTrace& tr, int j,
-                                   const metrics::Options& o) {
+                                   const metrics::Options& o,
+                                   std::array<std::vector<double>, 4>& buf) {
   const std::size_t n = tr.t.size();
-  std::vector<double> r(n), y(n), u(n), us(n);
+  for (auto& b : buf) b.resize(n);
+  auto &r = buf[0], &y = buf[1], &u = buf[2], &us = buf[3];
   for (std::size_t k = 0; k < n; ++k) {
     r[k] = tr.r[k][j], y[k] = tr.y_seen[k][j];
     u[k] = tr.u[k][j], us[k] = tr.u_sat[k][j];
@@ -43,8 +45,13 @@ Evaluation evaluate(const config::Scenario& s, const AnyController& controller, 
 }
 
 Evaluation evaluate(const PreparedScenario& p, const AnyController& controller) {
-  const config::Scenario& s = *p.scenario;
   Evaluation ev;
+  evaluate(p, controller, ev);
+  return ev;
+}
+
+void evaluate(const PreparedScenario& p, const AnyController& controller, Evaluation& ev) {
+  const config::Scenario& s = *p.scenario;
   std::visit(
       [&](const auto& m) {
         const auto& i = s.initial;
@@ -55,24 +62,21 @@ Evaluation evaluate(const PreparedScenario& p, const AnyController& controller) 
               auto c = c0;  // fresh controller state for every evaluation
               if (s.integrator.method == sim::Method::Cvode) {
                 sim::CvodeStepper st(m, s.integrator.cvode);
-                ev.trace = sim::runClosedLoop(m, st, c, p.inputs, p.options, x0);
+                sim::runClosedLoop(m, st, c, p.inputs, p.options, x0, ev.trace);
               } else {
                 sim::FixedStepper<std::decay_t<decltype(m)>> st(m, s.integrator.method,
                                                                 s.integrator.substeps);
-                ev.trace = sim::runClosedLoop(m, st, c, p.inputs, p.options, x0);
+                sim::runClosedLoop(m, st, c, p.inputs, p.options, x0, ev.trace);
               }
             },
             controller);
       },
       s.model.model);
-  ev.horizontal = planeMetrics(ev.trace, 0, p.metric_options);
-  ev.vertical = planeMetrics(ev.trace, 1, p.metric_options);
-  if (ev.trace.failed) {
-    ev.failed = true;
-    ev.failure = ev.trace.failure;
-    ev.penalty = kFailurePenalty * (2.0 - ev.trace.fail_time / s.duration);
-  }
-  return ev;
+  ev.horizontal = planeMetrics(ev.trace, 0, p.metric_options, ev.scratch);
+  ev.vertical = planeMetrics(ev.trace, 1, p.metric_options, ev.scratch);
+  ev.failed = ev.trace.failed;
+  ev.failure = ev.trace.failure;
+  ev.penalty = ev.failed ? kFailurePenalty * (2.0 - ev.trace.fail_time / s.duration) : 0.0;
 }
 
 }  // namespace tras::engine

@@ -2,7 +2,9 @@
 // One evaluation: a closed-loop scenario run under a controller, measured per plane.
 // A failed run (non-finite state, end stop, rotor overspeed) is a result with a finite penalty:
 //   penalty = kFailurePenalty * (2 - t_fail / duration)   (in [1000, 2000]; earlier = worse)
+#include <array>
 #include <string>
+#include <vector>
 
 #include "config/scenario.hpp"
 #include "engine/controller.hpp"
@@ -19,6 +21,7 @@ struct Evaluation {
   bool failed = false;
   std::string failure;
   double penalty = 0;  ///< 0 when the run completed
+  std::array<std::vector<double>, 4> scratch;  ///< per-plane signal buffers of the metrics
 };
 
 /// Runs the scenario's closed loop with a fresh copy of `controller` (its state starts reset).
@@ -35,6 +38,9 @@ PreparedScenario prepare(const config::Scenario& s, bool record_full = true);
 
 /// Runs the prepared scenario with a fresh copy of `controller` (its state starts reset).
 Evaluation evaluate(const PreparedScenario& p, const AnyController& controller);
+/// As above into `ev`, reusing its buffers: a campaign keeps one Evaluation per thread, so
+/// evaluations after a thread's first allocate (almost) nothing. Same values as above.
+void evaluate(const PreparedScenario& p, const AnyController& controller, Evaluation& ev);
 /// Convenience: prepare + evaluate.
 Evaluation evaluate(const config::Scenario& s, const AnyController& controller,
                     bool record_full = true);

@@ -60,12 +60,19 @@ inline double quantise(double v, double q) {
 }
 }  // namespace detail
 
-/// Runs N = in.r_h.size() - 1 samples from x0.
+/// Runs N = in.r_h.size() - 1 samples from x0 into `tr`, which is reset first; its buffers'
+/// capacity is kept, so a trace reused across runs (one per thread in a campaign) allocates
+/// nothing after the first run.
 template <class Model, class Stepper, class Controller>
-ClosedLoopTrace runClosedLoop(const Model& m, Stepper& stepper, Controller& ctrl,
-                              const ClosedLoopInputs& in, const ClosedLoopOptions& o,
-                              const model::State<double>& x0) {
-  ClosedLoopTrace tr;
+void runClosedLoop(const Model& m, Stepper& stepper, Controller& ctrl, const ClosedLoopInputs& in,
+                   const ClosedLoopOptions& o, const model::State<double>& x0,
+                   ClosedLoopTrace& tr) {
+  tr.t.clear(), tr.r.clear(), tr.y_seen.clear(), tr.y_meas.clear(), tr.x.clear();
+  tr.u.clear(), tr.u_sat.clear(), tr.u_plant.clear(), tr.est.clear(), tr.flags.clear();
+  tr.samples_at_limit = {0, 0, 0, 0};
+  tr.failed = false;
+  tr.failure.clear();
+  tr.fail_time = 0;
   const std::size_t n = in.r_h.size();
   tr.t.reserve(n);
   tr.r.reserve(n), tr.y_seen.reserve(n), tr.u.reserve(n), tr.u_sat.reserve(n);
@@ -129,6 +136,15 @@ ClosedLoopTrace runClosedLoop(const Model& m, Stepper& stepper, Controller& ctrl
       break;
     }
   }
+}
+
+/// As above, into a new trace.
+template <class Model, class Stepper, class Controller>
+ClosedLoopTrace runClosedLoop(const Model& m, Stepper& stepper, Controller& ctrl,
+                              const ClosedLoopInputs& in, const ClosedLoopOptions& o,
+                              const model::State<double>& x0) {
+  ClosedLoopTrace tr;
+  runClosedLoop(m, stepper, ctrl, in, o, x0, tr);
   return tr;
 }
 

@@ -7,11 +7,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "config/campaign_file.hpp"
+#include "engine/assessment.hpp"
 #include "engine/batch.hpp"
 #include "engine/campaign.hpp"
+#include "engine/comparison.hpp"
 #include "engine/journal.hpp"
 #include "util/error.hpp"
 
@@ -286,6 +289,94 @@ TEST(CampaignFile, RefusesUnknownTunerName) {
   expectInputError(
       [] { engine::loadCampaign(writeCampaign("t.yaml", campaignText(kSearch, "", "psox"))); },
       "tuner.name", "psox");
+}
+
+TEST(CampaignFile, RefusesUnknownNloptAlgorithm) {
+  expectInputError(
+      [] {
+        engine::loadCampaign(writeCampaign("na.yaml", campaignText(kSearch, "", "nlopt:GN_FOO")));
+      },
+      "tuner.name", "GN_FOO");
+}
+
+TEST(CampaignFile, RefusesBaselineWithControllerAndCampaign) {
+  const std::string assess =
+      "assess:\n  scenarios: [{file: step10.yaml, paper: step}]\n  baselines:\n"
+      "    - {label: B, controller: " +
+      kSrc + "/scenarios/controllers/ccpidc_manual.yaml, campaign: " + kSrc +
+      "/scenarios/campaigns/ccpidc_pso.yaml}\n";
+  expectInputError(
+      [&] { config::loadCampaignFile(writeCampaign("ab.yaml", campaignText(kSearch, assess))); },
+      "assess.baselines[0]", "exactly one of");
+}
+
+// The assess section: the tuned controller and a fixed baseline on a scenario, the tables
+// next to the paper's values, every number in tables.json equal to the run's metrics.json.
+TEST(Assessment, RunsBaselinesAndLaysOutThePaperTables) {
+  const std::string assess =
+      "assess:\n  label: DILQRC\n  scenarios: [{file: step10.yaml, paper: step}]\n"
+      "  baselines:\n    - {label: CCPIDC (manual), controller: " +
+      kSrc + "/scenarios/controllers/ccpidc_manual.yaml, paper: CCPIDC}\n" +
+      "  observer_study: {scenario: step10.yaml, fast: 5, slow: 0.25}\n" + "  paper: " + kSrc +
+      "/scenarios/data/paper_tables.yaml\n";
+  const auto c = engine::loadCampaign(writeCampaign("as.yaml", campaignText(kSearch, assess)));
+  ASSERT_TRUE(c.assess.enabled);
+  const auto r = engine::runCampaign(c, opts("assess", 2));
+  ASSERT_TRUE(r.completed);
+  const engine::AssessmentResult a = engine::assess(c, r);
+  ASSERT_FALSE(a.interrupted);
+  EXPECT_EQ(a.runs.size(), 4u);  // 2 controllers x 1 scenario + fast/slow observer
+  const fs::path dir = r.run_dir;
+  for (const char* f :
+       {"tables.md", "tables.json", "analysis/analysis.json", "analysis/horizontal_freqresp.csv",
+        "evaluation/step10/dilqrc/traces.csv", "evaluation/step10/ccpidc_manual/metrics.json",
+        "evaluation/observer/fast/traces.csv", "evaluation/observer/slow/traces.csv"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  EXPECT_NE(a.tables_markdown.find("Table 3"), std::string::npos);
+  EXPECT_NE(a.tables_markdown.find("Table 4"), std::string::npos);
+  EXPECT_NE(a.tables_markdown.find("| 2.02 |"), std::string::npos);  // paper's CCPIDC RT (h)
+  EXPECT_NE(a.tables_markdown.find("| 1.22 |"), std::string::npos);  // paper's DILQRC RT (h)
+  nlohmann::json t, m;
+  std::ifstream(dir / "tables.json") >> t;
+  std::ifstream(dir / "evaluation/step10/dilqrc/metrics.json") >> m;
+  bool found = false;
+  for (const auto& row : t["runs"])
+    if (row["controller"] == "DILQRC" && row["plane"] == "vertical" && row.contains("st")) {
+      EXPECT_EQ(row["st"].get<double>(), m["vertical"]["settling_time_s"].get<double>());
+      EXPECT_EQ(row["paper_st"].get<double>(), 2.60);
+      found = true;
+    }
+  EXPECT_TRUE(found);
+  // Table 3: the tuned weights are the campaign's best.
+  EXPECT_EQ(t["table3"][0]["Q11"].get<double>(), r.phases[0].values[0]);
+  EXPECT_EQ(t["table3"][1]["R"].get<double>(), r.phases[1].values[1]);
+}
+
+TEST(Comparison, TableOverTunersAndSeeds) {
+  const auto c = engine::loadCampaign(writeCampaign("cmp.yaml", campaignText()));
+  engine::ComparisonOptions o;
+  o.results_root = (tmpDir() / "results").string();
+  o.id = "cmp";
+  o.tuners = {engine::parseTunerSpec("pso", c, "--tuner"),
+              engine::parseTunerSpec("lhs", c, "--tuner")};
+  o.seeds = {7, 8, 9};
+  o.threads = 2;
+  EXPECT_EQ(o.tuners[0].tuner.options.at("swarm"), 8);  // the campaign's options
+  const engine::ComparisonResult r = engine::compareTuners(c, o);
+  ASSERT_EQ(r.rows.size(), 2u * 2u * 4u);  // tuners x phases x checkpoints
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    const auto& row = r.rows[i];
+    EXPECT_LE(row.min, row.median);
+    EXPECT_LE(row.median, row.max);
+    if (i % 4) EXPECT_LE(row.median, r.rows[i - 1].median);  // more evaluations: no worse
+  }
+  // The seed-7 PSO column equals a plain campaign run with seed 7.
+  const auto direct = engine::runCampaign(c, opts("cmp-direct", 1));
+  EXPECT_EQ(r.rows[3].phase, "horizontal");
+  EXPECT_EQ(r.rows[3].min <= direct.phases[0].cost && direct.phases[0].cost <= r.rows[3].max, true);
+  EXPECT_TRUE(fs::exists(fs::path(r.dir) / "table.md"));
+  EXPECT_THROW(engine::parseTunerSpec("pso swarm", c, "--tuner"), InputError);
+  EXPECT_THROW(engine::parseTunerSpec("pso swarm=x", c, "--tuner"), InputError);
 }
 
 // The paper's whole PSO (50 x 100 per plane, both planes) on 2 threads; not part of the suite:
