@@ -2,7 +2,7 @@
 # tras-workbench setup: installs the Debian 12 packages the project needs (only the missing
 # ones; non-interactive; needs root or sudo for that), then configures and builds (Release)
 # into build/. Then, optionally:
-#   ./setup.sh --run    run the main job (for now: the default open-loop scenario)
+#   ./setup.sh --run    run the main job: the default tuning campaign (the paper reproduced)
 #   ./setup.sh --test   run the whole test suite (ctest)
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -46,6 +46,6 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs"
 
 case "$mode" in
-  --run) ./build/tras simulate scenarios/openloop_default.yaml ;;
+  --run) ./build/tras tune scenarios/campaigns/paper.yaml ;;
   --test) ctest --test-dir build --output-on-failure -j"$jobs" ;;
 esac

@@ -3,8 +3,12 @@
 // open-loop reference loop of tras_bench_sim (target: simulation part <= 2x that loop).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
 #include "config/controller_file.hpp"
 #include "config/scenario.hpp"
+#include "engine/batch.hpp"
+#include "engine/campaign.hpp"
 #include "engine/controller.hpp"
 #include "engine/evaluate.hpp"
 
@@ -74,6 +78,33 @@ void BM_ClosedLoopSimulation(benchmark::State& st) {
   st.counters["allocs_per_run"] = static_cast<double>(allocs);
 }
 BENCHMARK(BM_ClosedLoopSimulation)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);  // full, lean
+// The campaign's batch evaluator on the default campaign (paper.yaml: the 12 s tuning step),
+// one PSO-sized batch of 50 horizontal-phase candidates spread over the search box, on 1 and
+// 2 threads: evaluations per second and, from the two rows, the parallel efficiency.
+void BM_BatchEvaluation(benchmark::State& st) {
+  static const config::CampaignFile c =
+      engine::loadCampaign(kSrc + "/scenarios/campaigns/paper.yaml");
+  static const engine::CampaignContext ctx = engine::prepareContext(c);
+  const std::vector<std::size_t> params{0, 1};  // horizontal.Q11, horizontal.R (log10)
+  std::vector<config::ControllerFile> batch;
+  for (int i = 0; i < 50; ++i) {
+    const double u = (i % 10) / 9.0, v = (i / 10) / 4.0;
+    const double q = std::pow(10.0, std::log10(c.search[0].lower) +
+                                        u * std::log10(c.search[0].upper / c.search[0].lower));
+    const double r = std::pow(10.0, std::log10(c.search[1].lower) +
+                                        v * std::log10(c.search[1].upper / c.search[1].lower));
+    const std::vector<double> values{q, r};
+    batch.push_back(engine::applyParameters(c, c.base, params, values));
+  }
+  for (auto _ : st) {
+    auto scores = engine::evaluateBatch(batch, ctx, engine::Phase::Horizontal,
+                                        static_cast<int>(st.range(0)));
+    benchmark::DoNotOptimize(scores.data());
+  }
+  st.counters["evals_per_s"] = benchmark::Counter(50.0 * static_cast<double>(st.iterations()),
+                                                  benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BatchEvaluation)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -96,8 +96,7 @@ Objective objective(const Node& n) {
   }
   if (n.has("unsettled_penalty")) {
     o.unsettled_penalty = n["unsettled_penalty"].number();
-    if (!(o.unsettled_penalty >= 0))
-      n["unsettled_penalty"].fail("expected a non-negative penalty");
+    if (!(o.unsettled_penalty >= 0)) n["unsettled_penalty"].fail("expected a non-negative penalty");
   }
   return o;
 }
@@ -165,7 +164,8 @@ Assessment assessment(const Node& a, const std::string& file) {
   }
   if (a.has("observer_study")) {
     const Node o = a["observer_study"];
-    o.allowOnly({"scenario", "fast", "slow"});
+    o.allowOnly({"scenario", "fast", "slow", "plane"});
+    if (o.has("plane")) r.observer_plane = o["plane"].choice({"horizontal", "vertical", "both"});
     r.observer_scenario = existingFile(o["scenario"], file, "scenario");
     r.observer_study = loadScenario(r.observer_scenario);
     if (r.observer_study.open_loop) o["scenario"].fail("expected a closed-loop scenario");

@@ -17,7 +17,8 @@
 //   assess (optional): after tuning, the tuned controller (`label`) and baselines are run
 //     on `scenarios` [{file, paper}] (paper: the experiment key in the paper tables file);
 //     baselines [{label, controller | campaign, paper}] (a campaign baseline is tuned in the
-//     same run); observer_study {scenario, fast, slow} (observer factors, both planes);
+//     same run); observer_study {scenario, fast, slow, plane} (observer factors on plane:
+//     vertical (default, the paper's Fig. 3) | horizontal | both);
 //     paper: a tras-paper-tables/1 file printed next to the results.
 //
 // Parameter names (parameterNames()): DILQRC per plane ("horizontal." / "vertical.") Q11, Q22,
@@ -90,7 +91,8 @@ struct Assessment {
   std::string observer_scenario;  ///< "" = no observer study
   Scenario observer_study;
   double observer_fast = 5, observer_slow = 0.25;
-  std::string paper_file;  ///< "" = no paper comparison
+  std::string observer_plane = "vertical";  ///< horizontal | vertical | both
+  std::string paper_file;                   ///< "" = no paper comparison
 };
 
 struct CampaignFile {

@@ -258,6 +258,8 @@ AssessmentResult assess(const config::CampaignFile& c, const CampaignResult& tun
       Entry e = mine;
       e.label = label;
       for (auto& pl : e.controller.dilqrc.design.planes) {
+        const bool h = pl.plane == model::Plane::Horizontal;
+        if (a.observer_plane != "both" && (a.observer_plane == "horizontal") != h) continue;
         pl.spec.observer.kind = control::ObserverSpec::Kind::Factor;
         pl.spec.observer.factor = f;
       }
@@ -267,15 +269,19 @@ AssessmentResult assess(const config::CampaignFile& c, const CampaignResult& tun
     }
     char title[160];
     std::snprintf(title, sizeof title,
-                  "Observer study (Fig. 3, %s): observer poles %g x (fast) vs %g x (slow) the "
+                  "Observer study (Fig. 3, %s): %s observer poles %g x (fast) vs %g x (slow) the "
                   "controller poles",
-                  fs::path(a.observer_scenario).stem().c_str(), a.observer_fast, a.observer_slow);
+                  fs::path(a.observer_scenario).stem().c_str(), a.observer_plane.c_str(),
+                  a.observer_fast, a.observer_slow);
     md += table(title, "observer", "", {"iae", "iac", "tv"}, obs, res.runs, nullptr, rows);
     tables["runs"] = rows;
   }
 
   res.tables_markdown = md;
   std::ofstream(run_dir / "tables.md") << md;
+  // The latest run's tables next to the runs (results/paper/tables.md is the curated
+  // reproduction kept in git).
+  std::ofstream(run_dir.parent_path() / "tables.md") << md;
   std::ofstream(run_dir / "tables.json") << tables.dump(2) << "\n";
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;

@@ -6,7 +6,8 @@
 //   evaluation/observer/{fast,slow}/      the tuned DILQRC with fast / slow observer poles
 //   analysis/                             the tuned design: <plane>_freqresp.csv, analysis.json
 //   baselines/<campaign>/run/             the baseline campaigns' own run directories
-//   tables.md, tables.json                Tables 3-7 (ours, simulated | paper, hardware)
+//   tables.md, tables.json                Tables 3-7 (ours, simulated | paper, hardware);
+//                                         tables.md also one level up (the latest run's)
 #include <functional>
 #include <string>
 #include <vector>
