@@ -368,7 +368,9 @@ TEST(Comparison, TableOverTunersAndSeeds) {
     const auto& row = r.rows[i];
     EXPECT_LE(row.min, row.median);
     EXPECT_LE(row.median, row.max);
-    if (i % 4) EXPECT_LE(row.median, r.rows[i - 1].median);  // more evaluations: no worse
+    if (i % 4) {
+      EXPECT_LE(row.median, r.rows[i - 1].median);  // more evaluations: no worse
+    }
   }
   // The seed-7 PSO column equals a plain campaign run with seed 7.
   const auto direct = engine::runCampaign(c, opts("cmp-direct", 1));
