@@ -172,7 +172,7 @@ void printSummary(const config::CampaignFile& c, const engine::CampaignResult& r
       std::printf("      %-32s = %.10g\n", p.names[k].c_str(), p.values[k]);
   }
   std::printf("  run directory: %s\n", res.run_dir.c_str());
-  std::printf("  wrote %s, journal.jsonl, history.csv, best.json, best_controller.yaml\n",
+  std::printf("  wrote %s, journal.jsonl, history.csv, best.json, best_controller.yaml, best/\n",
               fs::path(c.file).filename().string().c_str());
 }
 
@@ -263,6 +263,7 @@ void addTuneCommand(CLI::App& app, std::function<int()>& run) {
       "  history.csv           per batch: phase, iteration, evaluations, batch best, best cost\n"
       "  best.json             per phase the best parameters and cost, the tuned parameter set\n"
       "  best_controller.yaml  the tuned controller (+ best_design.yaml for DILQRC)\n"
+      "  best/<scenario>/      its simulation on each campaign scenario (traces, metrics)\n"
       "A campaign with an `assess:` section (e.g. scenarios/campaigns/paper.yaml, the default\n"
       "campaign) then tunes its baseline campaigns into baselines/, runs the tuned controller\n"
       "and the baselines on the assessment scenarios (evaluation/<scenario>/<controller>/),\n"

@@ -105,7 +105,12 @@ std::string table(const std::string& title, const std::string& stem, const std::
         const double ours = metricOf(m, k);
         const double theirs = pv ? paperOf((*pv)[p], k) : std::nan("");
         const bool unsettled = k == "st" && !m.settled;
-        t += " " + fmt(ours) + (unsettled ? "*" : "") + " | " + fmt(theirs) + " |";
+        t += ' ';
+        t += fmt(ours);
+        if (unsettled) t += '*';
+        t += " | ";
+        t += fmt(theirs);
+        t += " |";
         row[k] = num(ours);
         row["paper_" + k] = num(theirs);
       }

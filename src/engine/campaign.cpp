@@ -11,6 +11,7 @@
 #include "config/node.hpp"
 #include "engine/batch.hpp"
 #include "engine/journal.hpp"
+#include "engine/run_files.hpp"
 #include "util/error.hpp"
 #include "util/names.hpp"
 
@@ -426,6 +427,21 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
                    {"vertical", planeJson(fin.scenarios[j].vertical)}});
   best["tuned_on_scenarios"] = fs_;
   writeText(dir / "best.json", best.dump(2) + "\n");
+  // ... and its full simulation on each campaign scenario: best/<scenario stem>/.
+  {
+    config::ControllerFile bc = res.tuned;
+    bc.file = (dir / "best_controller.yaml").string();
+    if (bc.kind == config::ControllerFile::Kind::Dilqrc)
+      bc.dilqrc.design_file = (dir / "best_design.yaml").string();
+    const AnyController ctl = buildController(bc).controller;
+    for (const auto& s : c.scenarios) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const Evaluation ev = evaluate(s.scenario, ctl, /*record_full=*/true);
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      writeClosedLoopRun(dir / "best" / fs::path(s.file).stem(), s.scenario, bc, ev, wall);
+    }
+  }
   res.completed = true;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return res;

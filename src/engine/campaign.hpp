@@ -12,6 +12,8 @@
 //   best_controller.yaml the tuned controller (+ best_design.yaml for DILQRC: the base design's
 //                        plant sections, model paths made absolute, with the tuned Q, R, integral
 //                        and observer written from the in-memory values)
+//   best/<scenario>/     the tuned controller's simulation on each campaign scenario (traces,
+//                        metrics, as tras simulate writes them)
 // Phases: decoupled mode tunes the horizontal parameters (cost: horizontal plane) and then the
 // vertical ones (cost: vertical plane) on a base whose horizontal part is the tuned one; a phase
 // without parameters is skipped. Joint mode is one phase over all parameters (cost: both).

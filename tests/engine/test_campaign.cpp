@@ -241,6 +241,13 @@ TEST(Campaign, BestControllerFileLoadsBack) {
   }
   EXPECT_EQ(back.dilqrc.design.planes[0].spec.Q(0, 0), r.phases[0].values[0]);
   EXPECT_EQ(back.dilqrc.design.planes[1].spec.R, r.phases[1].values[1]);
+  // The best candidate's simulation on the campaign scenario, with the metrics best.json gives.
+  nlohmann::json m, b;
+  std::ifstream(r.run_dir + "/best/step10/metrics.json") >> m;
+  std::ifstream(r.run_dir + "/best.json") >> b;
+  EXPECT_TRUE(fs::exists(r.run_dir + "/best/step10/traces.csv"));
+  EXPECT_EQ(m["horizontal"]["settling_time_s"].get<double>(),
+            b["tuned_on_scenarios"][0]["horizontal"]["st"].get<double>());
 }
 
 // ---- refusals, one test each ----
