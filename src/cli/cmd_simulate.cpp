@@ -65,7 +65,6 @@ int simulateClosedLoop(const Options& o, const config::Scenario& s) {
   const auto t0 = std::chrono::steady_clock::now();
   const engine::Evaluation ev = engine::evaluate(s, bc.controller);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const sim::ClosedLoopTrace& tr = ev.trace;
 
   const fs::path dir =
       o.out.empty() ? fs::path("results") / (s.name + "__" + cf.name) : fs::path(o.out);

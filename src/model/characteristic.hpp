@@ -87,6 +87,36 @@ class Characteristic {
       control_slope_[i] = (control_[i + 1] - control_[i]) / dw;
       thrust_slope_[i] = (thrust_[i + 1] - thrust_[i]) / dw;
     }
+    // Bucket index over the speed range for the segment search (see segment()): bucket b
+    // covers [w0 + b h, w0 + (b + 1) h) and holds the segment of its left end.
+    bucket_.clear();
+    if (n < 2) return;
+    const std::size_t nb = 4 * (n - 1);
+    bucket_w0_ = speed_.front();
+    bucket_inv_h_ = static_cast<double>(nb) / (speed_.back() - speed_.front());
+    bucket_.resize(nb);
+    for (std::size_t b = 0; b < nb; ++b) {
+      const double lo = bucket_w0_ + static_cast<double>(b) / bucket_inv_h_;
+      const auto it = std::upper_bound(speed_.begin(), speed_.end(), lo);
+      bucket_[b] = static_cast<int>(std::max<std::ptrdiff_t>((it - speed_.begin()) - 1, 0));
+    }
+  }
+
+  /// The table segment i with speed_[i] <= wv < speed_[i + 1], clamped to [0, n - 2] (the
+  /// first/last segment extend beyond the ends; at a breakpoint the right-hand one): the same
+  /// index as std::upper_bound - 1, found from a bucket guess and a short walk, without the
+  /// binary search's unpredictable branches (the hot path of every simulation step).
+  std::ptrdiff_t segment(double wv) const {
+    const std::ptrdiff_t last = static_cast<std::ptrdiff_t>(speed_.size()) - 2;
+    if (!(wv >= speed_.front())) return 0;  // below the table, or NaN
+    if (wv >= speed_.back()) return last;
+    const double f = (wv - bucket_w0_) * bucket_inv_h_;
+    const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(bucket_.size());
+    const std::ptrdiff_t b = std::clamp<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(f), 0, nb - 1);
+    std::ptrdiff_t i = bucket_[static_cast<std::size_t>(b)];
+    while (i > 0 && speed_[static_cast<std::size_t>(i)] > wv) --i;  // rounding guard
+    while (i < last && speed_[static_cast<std::size_t>(i + 1)] <= wv) ++i;
+    return i;
   }
 
   T eval(const T& w, const std::vector<T>& data, const std::vector<T>& slope) const {
@@ -94,9 +124,7 @@ class Characteristic {
     if (kind_ == Kind::Table) {
       // Segment containing w; the first/last segment extends beyond the ends (linear
       // extrapolation). At a breakpoint the right-hand segment (and slope) is used.
-      const auto it = std::upper_bound(speed_.begin(), speed_.end(), wv);
-      std::ptrdiff_t i = (it - speed_.begin()) - 1;
-      i = std::clamp<std::ptrdiff_t>(i, 0, static_cast<std::ptrdiff_t>(speed_.size()) - 2);
+      const auto i = static_cast<std::size_t>(segment(wv));
       return data[i] + (w - speed_[i]) * slope[i];
     }
     // Clamped polynomial, Horner's scheme. Outside the range the value is held (zero slope).
@@ -113,6 +141,8 @@ class Characteristic {
   std::vector<T> control_, thrust_;
   std::vector<T> control_slope_, thrust_slope_;
   double speed_min_ = 0.0, speed_max_ = 0.0;
+  std::vector<int> bucket_;  ///< tables: segment at the left end of each bucket
+  double bucket_w0_ = 0.0, bucket_inv_h_ = 0.0;
 };
 
 }  // namespace tras::model

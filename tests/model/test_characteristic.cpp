@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <unsupported/Eigen/AutoDiff>
+#include <vector>
 
 #include "model/characteristic.hpp"
 
@@ -48,4 +52,32 @@ TEST(Characteristic, AutoDiffGivesSegmentSlopeAndZeroOutsidePolynomialRange) {
   const auto p = Characteristic<double>::polynomial({1, 0}, {2, 3, 1}, -1, 2).cast<AD>();
   EXPECT_DOUBLE_EQ(p.thrust(AD(1.0, 1, 0)).derivatives()[0], 7.0);
   EXPECT_DOUBLE_EQ(p.thrust(AD(3.0, 1, 0)).derivatives()[0], 0.0);
+}
+
+// The bucketed segment search gives exactly the segment of a plain binary search (upper_bound
+// - 1, clamped): at every breakpoint, just below and above it, between, beyond both ends, and
+// at random speeds, on the measured main-rotor table (uneven spacing).
+TEST(Characteristic, TableSegmentSearchEqualsBinarySearch) {
+  const std::vector<double> w = {-2100, -1900, -1500, -1480, -900, -300, -299.5, 0,
+                                 10,    500,   1200,  1950,  2000, 2080, 3000};
+  std::vector<double> c(w.size()), f(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) c[i] = std::sin(0.001 * w[i]) + 0.1 * i, f[i] = i * i;
+  const auto ch = Characteristic<double>::table(w, c, f);
+  auto reference = [&](double x) {
+    const auto it = std::upper_bound(w.begin(), w.end(), x);
+    const std::ptrdiff_t i = std::clamp<std::ptrdiff_t>((it - w.begin()) - 1, 0,
+                                                        static_cast<std::ptrdiff_t>(w.size()) - 2);
+    const double s = (c[i + 1] - c[i]) / (w[i + 1] - w[i]);
+    return c[i] + (x - w[i]) * s;
+  };
+  std::vector<double> xs;
+  for (double b : w)
+    for (double d : {-1e-9, 0.0, 1e-9, 0.37, -0.37}) xs.push_back(b + d);
+  xs.push_back(-1e6), xs.push_back(1e6);
+  std::uint64_t state = 12345;
+  for (int k = 0; k < 20000; ++k) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    xs.push_back(-2500.0 + 6000.0 * static_cast<double>(state >> 11) * 0x1.0p-53);
+  }
+  for (double x : xs) ASSERT_EQ(ch.control(x), reference(x)) << "w = " << x;
 }
