@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/format.hpp"
 #include "identify/identify_config.hpp"
 #include "identify/run.hpp"
 
@@ -16,6 +17,7 @@ struct IdentifyOptions {
   std::string config;
   std::string out;
   bool quiet = false;
+  bool no_report = false;
   int threads = 0;
 };
 
@@ -33,6 +35,7 @@ int identify(const IdentifyOptions& o) {
               << (c.dynamic ? "fit_*.csv, replay.yaml, " : "")
               << (c.has_static ? "static_fit.csv, " : "") << "inputs/)\nidentified model: " << model
               << "\n";
+  if (!o.no_report) writeRunReport(dir.string(), o.quiet);
   return 0;
 }
 
@@ -54,6 +57,7 @@ void addIdentifyCommand(CLI::App& app, std::function<int()>& run) {
   c->add_option("--out", o.out, "output directory (default results/identify-<config stem>)");
   c->add_option("--threads", o.threads, "Ceres threads (default: the config's, else 1)");
   c->add_flag("--quiet", o.quiet, "no progress output");
+  c->add_flag("--no-report", o.no_report, "skip report.html and the figures (report.md stays)");
   c->callback([&run] { run = [] { return identify(o); }; });
 }
 

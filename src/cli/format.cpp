@@ -2,22 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
+
+#include "report/report.hpp"
 
 namespace tras::cli {
-
-nlohmann::json num(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
-
-nlohmann::json matrixJson(const Eigen::MatrixXd& M) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < M.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < M.cols(); ++c) row.push_back(M(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 void printMatrix(const char* name, const Eigen::MatrixXd& M) {
   std::printf("%s =\n", name);
@@ -32,6 +21,17 @@ void printRow(const char* name, const Eigen::MatrixXd& M) {
   std::printf("  %-4s =", name);
   for (int i = 0; i < M.size(); ++i) std::printf(" %.6g", M(i));
   std::printf("\n");
+}
+
+void writeRunReport(const std::string& run_dir, bool quiet) {
+  try {
+    const report::ReportResult r = report::writeReport(run_dir);
+    if (!quiet)
+      std::printf("  report: %s (%zu figures%s)\n", r.html.c_str(), r.figures.size(),
+                  r.gnuplot_found ? "" : "; gnuplot not found: tables only");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "warning: report not written: %s\n", e.what());
+  }
 }
 
 }  // namespace tras::cli

@@ -2,19 +2,23 @@
 // Text and JSON formatting shared by the `tras` subcommands.
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/run_files.hpp"
 
 namespace tras::cli {
 
-/// `v` as a JSON number, or null if it is not finite (JSON has no Inf/NaN).
-nlohmann::json num(double v);
-
-/// A matrix as a JSON array of rows.
-nlohmann::json matrixJson(const Eigen::MatrixXd& M);
+using engine::matrixJson;  // JSON helpers live with the run files
+using engine::num;
 
 /// "name =" followed by one indented line of "%12.6g" entries per row.
 void printMatrix(const char* name, const Eigen::MatrixXd& M);
 
 /// "  name =" followed by all entries (column-major) on one line.
 void printRow(const char* name, const Eigen::MatrixXd& M);
+
+/// The end-of-run report (report.md, report.html, figures) of `run_dir`; a failure is a
+/// warning on stderr, never the command's failure. Prints the report path unless quiet.
+void writeRunReport(const std::string& run_dir, bool quiet);
 
 }  // namespace tras::cli

@@ -11,7 +11,9 @@
 #include "config/node.hpp"
 #include "engine/batch.hpp"
 #include "engine/journal.hpp"
+#include "engine/run_files.hpp"
 #include "util/error.hpp"
+#include "util/names.hpp"
 
 namespace tras::engine {
 namespace fs = std::filesystem;
@@ -25,15 +27,6 @@ tuners::Settings settingsOf(const config::CampaignFile& c) {
   s.seed = c.seed;
   s.options = c.tuner.options;
   return s;
-}
-
-std::string timestamp() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", &tm);
-  return buf;
 }
 
 json planeJson(const PlaneSummary& p) {
@@ -266,7 +259,7 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
   if (o.resume && o.run_id.empty())
     throw InputError(c.file, "", "resume needs the run id of the run to continue");
   const fs::path dir =
-      fs::path(o.results_root) / c.name / (o.run_id.empty() ? timestamp() : o.run_id);
+      fs::path(o.results_root) / c.name / (o.run_id.empty() ? util::timestamp() : o.run_id);
   const fs::path jpath = dir / "journal.jsonl";
   const std::string hash = hex64(fnv1a64(c.text));
 
@@ -434,6 +427,21 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
                    {"vertical", planeJson(fin.scenarios[j].vertical)}});
   best["tuned_on_scenarios"] = fs_;
   writeText(dir / "best.json", best.dump(2) + "\n");
+  // ... and its full simulation on each campaign scenario: best/<scenario stem>/.
+  {
+    config::ControllerFile bc = res.tuned;
+    bc.file = (dir / "best_controller.yaml").string();
+    if (bc.kind == config::ControllerFile::Kind::Dilqrc)
+      bc.dilqrc.design_file = (dir / "best_design.yaml").string();
+    const AnyController ctl = buildController(bc).controller;
+    for (const auto& s : c.scenarios) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const Evaluation ev = evaluate(s.scenario, ctl, /*record_full=*/true);
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      writeClosedLoopRun(dir / "best" / fs::path(s.file).stem(), s.scenario, bc, ev, wall);
+    }
+  }
   res.completed = true;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return res;
