@@ -97,6 +97,23 @@ TEST(Report, ClosedLoopRunFiguresAreValidAndHoldTheRunsValues) {
   EXPECT_TRUE(isGeneratedReport((d / "report.md").string()));
 }
 
+// A run directory given by a relative path (as `tras simulate` and `tras tune` pass it): gnuplot
+// runs inside figures/ and its log path must not be resolved from there.
+TEST(Report, RelativeRunDirectoryGetsItsFigures) {
+  if (!haveGnuplot()) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+  const fs::path d = freshDir("relative");
+  writeClosedRun(d, "paper-step", "dilqrc_paper", "dilqrc", 1.0, true, 0.002);
+  const fs::path here = fs::current_path();
+  fs::current_path(d.parent_path());
+  const ReportResult r = writeReport(d.filename().string());
+  fs::current_path(here);
+  const FigureFile* resp = figure(r, "response");
+  ASSERT_TRUE(resp);
+  EXPECT_FALSE(resp->images.empty());
+  EXPECT_TRUE(fs::exists(d / "figures" / "response.png"));
+  for (const auto& n : r.notes) EXPECT_EQ(n.find("gnuplot failed"), std::string::npos) << n;
+}
+
 TEST(Report, ClosedLoopTablesAndPaperComparisonWithoutFigures) {
   const fs::path d = freshDir("closed-tables");
   writeClosedRun(d, "paper-step", "dilqrc_paper", "dilqrc", 1.5);
