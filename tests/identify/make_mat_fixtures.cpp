@@ -1,9 +1,11 @@
 // Writes the .mat fixtures of tests/identify/fixtures/ with matio (Octave 7 cannot write
 // v7.3): a Simulink "structure with time" log in v5 and v7.3, and two defective files.
 // Run from the project root: ./build/tests/identify/identify_make_mat_fixtures
-// tests/identify/fixtures The values follow fixtureValue() below, which test_series.cpp checks
-// sample by sample.
+// tests/identify/fixtures The values follow fixtureValue() (mat_fixture_values.hpp), which
+// test_series.cpp checks sample by sample.
 #include <matio.h>
+
+#include "tests/identify/mat_fixture_values.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -14,23 +16,7 @@ namespace {
 
 constexpr int kN = 50;  // samples, Ts = 0.01 s
 
-// Signal s (0..5: u_h, u_v, alpha_h, alpha_v, w_h, w_v) at sample k.
-double fixtureValue(int s, int k) {
-  switch (s) {
-    case 0:
-      return 0.1 * std::sin(0.2 * k);
-    case 1:
-      return 0.3 + 0.05 * std::cos(k / 7.0);
-    case 2:
-      return 0.01 * k;
-    case 3:
-      return -0.4 + 0.002 * k;
-    case 4:
-      return 20.0 * k;
-    default:
-      return 1000.0 + 5.0 * k;
-  }
-}
+using tras::test::fixtureValue;
 
 matvar_t* matrix(int rows, int cols, const std::vector<double>& colmajor) {
   size_t dims[2] = {static_cast<size_t>(rows), static_cast<size_t>(cols)};

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "identify/series.hpp"
+#include "tests/identify/mat_fixture_values.hpp"
 #include "util/error.hpp"
 
 namespace fs = std::filesystem;
@@ -18,23 +19,7 @@ namespace {
 
 const std::string kFix = std::string(TRAS_SOURCE_DIR) + "/tests/identify/fixtures/";
 
-// The fixture generator's formulas (make_mat_fixtures.cpp).
-double fixtureValue(int s, int k) {
-  switch (s) {
-    case 0:
-      return 0.1 * std::sin(0.2 * k);
-    case 1:
-      return 0.3 + 0.05 * std::cos(k / 7.0);
-    case 2:
-      return 0.01 * k;
-    case 3:
-      return -0.4 + 0.002 * k;
-    case 4:
-      return 20.0 * k;
-    default:
-      return 1000.0 + 5.0 * k;
-  }
-}
+using tras::test::fixtureValue;  // the fixture generator's formulas
 
 SignalSource matVar(const std::string& var, double scale) {
   SignalSource s;
