@@ -97,12 +97,12 @@ void BM_BatchEvaluation(benchmark::State& st) {
     batch.push_back(engine::applyParameters(c, c.base, params, values));
   }
   for (auto _ : st) {
-    auto scores = engine::evaluateBatch(batch, ctx, engine::Phase::Horizontal,
-                                        static_cast<int>(st.range(0)));
+    auto scores =
+        engine::evaluateBatch(batch, ctx, engine::Phase::Horizontal, static_cast<int>(st.range(0)));
     benchmark::DoNotOptimize(scores.data());
   }
-  st.counters["evals_per_s"] = benchmark::Counter(50.0 * static_cast<double>(st.iterations()),
-                                                  benchmark::Counter::kIsRate);
+  st.counters["evals_per_s"] =
+      benchmark::Counter(50.0 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BatchEvaluation)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace

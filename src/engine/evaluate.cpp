@@ -15,8 +15,7 @@ metrics::Options metricOptions(const config::Scenario& s) {
 }
 
 namespace {
-metrics::PlaneMetrics planeMetrics(const sim::ClosedLoopTrace& tr, int j,
-                                   const metrics::Options& o,
+metrics::PlaneMetrics planeMetrics(const sim::ClosedLoopTrace& tr, int j, const metrics::Options& o,
                                    std::array<std::vector<double>, 4>& buf) {
   const std::size_t n = tr.t.size();
   for (auto& b : buf) b.resize(n);

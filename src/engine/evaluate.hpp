@@ -20,7 +20,7 @@ struct Evaluation {
   metrics::PlaneMetrics horizontal, vertical;  ///< on the run (truncated when failed)
   bool failed = false;
   std::string failure;
-  double penalty = 0;  ///< 0 when the run completed
+  double penalty = 0;                          ///< 0 when the run completed
   std::array<std::vector<double>, 4> scratch;  ///< per-plane signal buffers of the metrics
 };
 
