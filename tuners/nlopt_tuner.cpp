@@ -182,6 +182,13 @@ NloptTuner::NloptTuner(const std::string& algorithm, const Box& box, const Setti
   local_xtol_rel_ = opt.get("local_xtol_rel", 1e-6, 0.0, inf);
   penalty_ = opt.get("penalty", 1e30, -1e300, 1e300);
   x0_ = box.centre();
+  if (opt.flag("random_start", false)) {
+    // A start drawn from the seed (the seed otherwise only reaches NLopt's own generator, so
+    // local methods would start at the centre for every seed). Explicit x0.* still win.
+    detail::Rng rng(seed_ ^ 0x5eedu);
+    for (std::size_t i = 0; i < box.dim(); ++i)
+      x0_[i] = rng.uniform(box.lower()[i], box.upper()[i]);
+  }
   for (const auto& [key, v] : opt.prefixed("x0.", "x0.<index|name>")) {
     std::size_t i = box.index(key);
     if (i == box.dim()) {

@@ -26,7 +26,9 @@
 // Points are clamped into the box when handed out (NLopt sees its own point).
 //
 // Options: x0.<index> or x0.<name> (start of local algorithms and of CRS2/ISRES/ESCH's first
-// member; default the box centre), step (initial step as a fraction of each range, 0.1),
+// member; default the box centre), random_start (1: x0 drawn uniformly in the box from the
+// seed, for local methods compared over seeds; 0 default), step (initial step as a fraction of
+// each range, 0.1),
 // xtol_rel (1e-8), ftol_rel (0 = off), ftol_abs (0 = off), stopval (stop at f ≤ stopval; off),
 // population (0 = NLopt's default), local_xtol_rel (MLSL's local searches, 1e-6),
 // penalty (1e30).

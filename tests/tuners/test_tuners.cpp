@@ -138,6 +138,24 @@ TEST(Nlopt, StartPointOption) {
   EXPECT_EQ(t->ask().front(), (tt::Point{-1.2, 1}));
 }
 
+TEST(Nlopt, RandomStartDependsOnTheSeedOnly) {
+  const tt::Box box({-2, -2}, {2, 2}, {"a", "b"});
+  auto start = [&](std::uint64_t seed) {
+    return tt::makeTuner("neldermead", box, {100, seed, {{"random_start", 1}}})->ask().front();
+  };
+  const tt::Point a = start(1), b = start(2);
+  EXPECT_EQ(a, start(1));  // reproducible
+  EXPECT_NE(a, b);
+  for (double v : a) {
+    EXPECT_GE(v, -2);
+    EXPECT_LT(v, 2);
+  }
+  EXPECT_NE(a, (tt::Point{0, 0}));
+  // An explicit start wins over the random one.
+  auto t = tt::makeTuner("neldermead", box, {100, 1, {{"random_start", 1}, {"x0.a", 0.5}}});
+  EXPECT_EQ(t->ask().front()[0], 0.5);
+}
+
 TEST(Nlopt, DirectLFindsRastriginGlobalMinimum) {
   // Box centre (1, 1) is a local minimum, so DIRECT's first sample is not the answer.
   const Trace r = drive("direct-l", cube(2, -4, 6), {1500, 1, {}}, rastrigin);
