@@ -38,6 +38,9 @@ const std::vector<Binding<model::IntecoParams<double>>>& intecoBindings() {
       {{"c_vh", "N m", "main motor reaction torque on azimuth per unit u_v"}, &P::c_vh},
       {{"a_h", "N m s/(rad rpm)", "tail rotor-speed damping (0 = off, as the book)"}, &P::a_h},
       {{"a_v", "N m s/(rad rpm)", "main rotor-speed damping (0 = off, as the book)"}, &P::a_v},
+      {{"k_spring", "N m/rad", "cable restoring torque on azimuth, -k_spring a_h (optional, 0)",
+        true},
+       &P::k_spring},
   };
   return b;
 }
@@ -90,7 +93,10 @@ void readParameters(const Node& params, const std::vector<Binding<P>>& bindings,
                            std::to_string(kv.first.Mark().line + 1) + ")");
     }
   }
-  for (const auto& b : bindings) p.*(b.member) = params[b.info.key].quantity(b.info.unit);
+  for (const auto& b : bindings) {
+    if (b.info.optional && !params.has(b.info.key)) continue;  // the model's default
+    p.*(b.member) = params[b.info.key].quantity(b.info.unit);
+  }
 }
 
 struct TableData {

@@ -25,6 +25,7 @@ struct ParamInfo {
   const char* key;
   const char* unit;
   const char* description;
+  bool optional = false;  ///< may be absent from a file (then the model's default, 0)
 };
 /// The parameters a model kind expects, in file order.
 const std::vector<ParamInfo>& parameterInfo(const std::string& kind);

@@ -9,18 +9,18 @@
 
 namespace tras::identify {
 
-inline constexpr int kParams = 16;
+inline constexpr int kParams = 17;
 /// Keys, as in the model file.
 inline constexpr std::array<const char*, kParams> kParamKeys = {
     "inv_I_h", "inv_I_v", "l_t", "l_m", "D_h",  "E_h",  "J_v", "k_fh",
-    "k_fv",    "g_c",     "g_s", "k_c", "k_hv", "c_vh", "a_h", "a_v"};
+    "k_fv",    "g_c",     "g_s", "k_c", "k_hv", "c_vh", "a_h", "a_v", "k_spring"};
 
 /// Parameter i of a (double or Jet) parameter set.
 template <class T>
 T& param(model::IntecoParams<T>& p, int i) {
   T* const ptrs[kParams] = {&p.inv_I_h, &p.inv_I_v, &p.l_t,  &p.l_m, &p.D_h, &p.E_h,
                             &p.J_v,     &p.k_fh,    &p.k_fv, &p.g_c, &p.g_s, &p.k_c,
-                            &p.k_hv,    &p.c_vh,    &p.a_h,  &p.a_v};
+                            &p.k_hv,    &p.c_vh,    &p.a_h,  &p.a_v, &p.k_spring};
   return *ptrs[i];
 }
 template <class T>

@@ -23,6 +23,7 @@ struct IntecoParams {
   T k_hv{0.00417495398545};                      ///< tail motor reaction on pitch, N m per u_h
   T c_vh{0.0178200378418};                       ///< main motor reaction on azimuth, N m per u_v
   T a_h{0}, a_v{0};                              ///< rotor-speed damping, N m s/(rad rpm)
+  T k_spring{0};  ///< cable restoring torque on azimuth, N m/rad (0 = off, as the book)
   Characteristic<T> tail, main;                  ///< rotor characteristics (tail: azimuth)
   Limits limits;
 
@@ -32,7 +33,7 @@ struct IntecoParams {
     p.inv_I_h = U(inv_I_h), p.inv_I_v = U(inv_I_v), p.l_t = U(l_t), p.l_m = U(l_m);
     p.D_h = U(D_h), p.E_h = U(E_h), p.J_v = U(J_v), p.k_fh = U(k_fh), p.k_fv = U(k_fv);
     p.g_c = U(g_c), p.g_s = U(g_s), p.k_c = U(k_c), p.k_hv = U(k_hv), p.c_vh = U(c_vh);
-    p.a_h = U(a_h), p.a_v = U(a_v);
+    p.a_h = U(a_h), p.a_v = U(a_v), p.k_spring = U(k_spring);
     p.tail = tail.template cast<U>(), p.main = main.template cast<U>();
     p.limits = limits;
     return p;
@@ -62,7 +63,7 @@ class IntecoModel {
     dx[kAlphaH] = Om_h;
     dx[kMomentumH] =
         (p_.l_t * p_.tail.thrust(w_h) + p_.c_vh * u[1] - p_.a_h * abs(w_h) * Om_h) * ca -
-        p_.k_fh * Om_h;
+        p_.k_fh * Om_h - p_.k_spring * x[kAlphaH];
     dx[kRotorH] = (u[0] - p_.tail.control(w_h)) * p_.inv_I_h;
     dx[kAlphaV] = Om_v;
     dx[kMomentumV] = p_.l_m * p_.main.thrust(w_v) + p_.k_hv * u[0] - (p_.g_c * ca + p_.g_s * sa) -

@@ -62,6 +62,31 @@ TEST(IdentifyDynamic, RecoversTenParametersAndTheDelay) {
   std::printf("\n");
 }
 
+// The cable's restoring torque on azimuth (model-spec "What real units show"): absent from the
+// base model (k_spring = 0), present in the data; it comes back with the friction and inertia.
+TEST(IdentifyDynamic, RecoversTheCableSpringOnAzimuth) {
+  const auto base = baseParams();
+  ASSERT_EQ(base.k_spring, 0.0);  // optional in the model file, default off
+  auto truth = base;
+  truth.k_spring = 0.004;  // N m/rad
+  truth.k_fh *= 1.2;
+  test::SynthOptions so;
+  so.duration = 20;
+  so.delay = 0;
+  const Series d = test::makeSynthetic(truth, so);
+  DynamicFitOptions o;
+  o.free = {{paramIndex("k_spring"), 0.0, 0.05},
+            {paramIndex("k_fh"), 0.0, 10 * base.k_fh},
+            {paramIndex("D_h"), 0.0, 10 * base.D_h}};
+  o.segment_s = 5;
+  o.threads = 2;
+  const DynamicFitResult r = fitDynamic(base, d, o);
+  for (const auto& e : r.estimates) {
+    const double t = param(truth, paramIndex(e.key));
+    EXPECT_NEAR(e.value, t, 0.02 * std::abs(t)) << e.key << " initial " << e.initial;
+  }
+}
+
 TEST(IdentifyDynamic, FitPercentDefinition) {
   EXPECT_DOUBLE_EQ(fitPercent({1, 2, 3}, {1, 2, 3}), 100.0);
   // ||y - yhat|| = ||y - mean||: 0 %.
