@@ -9,7 +9,9 @@
 int main(int argc, char** argv) {
   CLI::App app{
       "tras - tuning workbench for the INTECO Two Rotor Aero-dynamical System (TRAS).\n"
-      "Plant models, linearisation and simulation; see README.md for the workflow.\n"
+      "tune (PSO/NLopt campaigns, the default one reproduces the paper), compare tuners,\n"
+      "simulate, analyze designs, identify models from rig data, export and verify gain files,\n"
+      "report runs; see README.md for the workflow.\n"
       "Exit codes: 0 success, 2 bad input, 1 internal error."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "tras-workbench 0.1.0");
