@@ -181,3 +181,69 @@ TEST(Cli, TuneUnknownTunerIsBadInput) {
 TEST(Cli, TuneMissingCampaignIsBadInput) {
   EXPECT_EQ(run("tune /nonexistent_campaign.yaml --quiet"), 2);
 }
+
+// The deployment path end to end: tune → export all four formats → verify accepts them and
+// refuses tampered copies; the safety thresholds refuse (exit 2) unless --force; the report is
+// written at the end of `tune` unless --no-report.
+TEST(Cli, TuneExportVerifyRoundTrip) {
+  const fs::path campaign = tinyCampaign("pso");
+  const fs::path out = campaign.parent_path() / "results_export";
+  fs::remove_all(out);
+  ASSERT_EQ(run("tune " + campaign.string() + " --quiet --out " + out.string() + " --run e1"), 0);
+  const fs::path run_dir = out / "tiny_pso" / "e1";
+  EXPECT_TRUE(fs::exists(run_dir / "report.md"));
+  EXPECT_TRUE(fs::exists(run_dir / "report.html"));
+  ASSERT_EQ(
+      run("tune " + campaign.string() + " --quiet --no-report --out " + out.string() + " --run e2"),
+      0);
+  EXPECT_FALSE(fs::exists(out / "tiny_pso" / "e2" / "report.html"));
+
+  const fs::path gains = out / "gains";
+  ASSERT_EQ(
+      run("export " + run_dir.string() + " --format json,mat,m,h --name g --out " + gains.string()),
+      0);
+  for (const char* ext : {".json", ".mat", ".m", ".h"}) {
+    ASSERT_TRUE(fs::exists(gains / (std::string("g") + ext))) << ext;
+    EXPECT_EQ(run("verify " + (gains / (std::string("g") + ext)).string()), 0) << ext;
+  }
+  // A tampered copy of the JSON (one digit of the sample time) and of the .m script.
+  std::string json = slurp(gains / "g.json");
+  const auto ts = json.find("0.01");
+  ASSERT_NE(ts, std::string::npos);
+  json.replace(ts, 4, "0.02");
+  fs::create_directories(out / "tampered");
+  std::ofstream(out / "tampered" / "g.json") << json;
+  EXPECT_EQ(run("verify " + (out / "tampered" / "g.json").string()), 2);
+  std::string m = slurp(gains / "g.m");
+  const auto k = m.find("K_h = ");
+  ASSERT_NE(k, std::string::npos);
+  const auto digit = m.find_first_of("123456789", k + 6);
+  m[digit] = m[digit] == '9' ? '8' : static_cast<char>(m[digit] + 1);
+  std::ofstream(out / "tampered" / "g.m") << m;
+  EXPECT_EQ(run("verify " + (out / "tampered" / "g.m").string()), 2);
+
+  // Margins below an (unreachable) threshold: refused, unless forced.
+  EXPECT_EQ(run("export " + run_dir.string() + " --min-pm 89 --format json --name s --out " +
+                gains.string()),
+            2);
+  EXPECT_FALSE(fs::exists(gains / "s.json"));
+  EXPECT_EQ(run("export " + run_dir.string() +
+                " --min-pm 89 --force --format json --name s --out " + gains.string()),
+            0);
+  EXPECT_NE(slurp(gains / "s.json").find("\"forced\""), std::string::npos);
+}
+
+TEST(Cli, CompareBadTunerSpecIsBadInput) {
+  const fs::path campaign = tinyCampaign("pso");
+  const fs::path out = campaign.parent_path() / "results_compare";
+  EXPECT_EQ(run("compare " + campaign.string() + " --quiet --out " + out.string() +
+                " --tuner \"pso swarm\""),
+            2);
+  EXPECT_EQ(run("compare " + campaign.string() + " --quiet --out " + out.string() +
+                " --tuner no_such_tuner"),
+            2);
+  EXPECT_EQ(run("compare " + campaign.string() + " --quiet --seeds 2 --out " + out.string() +
+                " --id ok --tuner lhs"),
+            0);
+  EXPECT_TRUE(fs::exists(out / "tiny_pso" / "ok" / "table.md"));
+}
