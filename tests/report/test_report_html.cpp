@@ -31,7 +31,7 @@ std::string chromium() {
 int runChromium(const std::string& exe, const fs::path& work, const std::string& args,
                 const std::string& url, const fs::path& out, const fs::path& err) {
   const std::string cmd = "timeout 90 " + exe +
-                          " --headless --no-sandbox --disable-gpu --no-first-run"
+                          " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run"
                           " --disable-extensions --hide-scrollbars --user-data-dir=" +
                           (work / "profile").string() + " " + args + " '" + url + "' > '" +
                           out.string() + "' 2> '" + err.string() + "'";
