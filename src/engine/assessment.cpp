@@ -153,6 +153,8 @@ AssessmentResult assess(const config::CampaignFile& c, const CampaignResult& tun
       }
       e.controller = r.tuned;
       e.controller.file = (fs::path(r.run_dir) / "best_controller.yaml").string();
+      if (e.controller.kind == ControllerFile::Kind::Dilqrc)
+        e.controller.dilqrc.design_file = (fs::path(r.run_dir) / "best_design.yaml").string();
       char note[160];
       std::snprintf(note, sizeof note, "%s: tuned by campaign %s (%s, %zu evaluations, cost %.4g)",
                     b.label.c_str(), sub.name.c_str(), sub.tuner.name.c_str(),

@@ -253,6 +253,26 @@ std::vector<PhasePlan> phasePlan(const config::CampaignFile& c) {
   return out;
 }
 
+namespace {
+/// The journal's identity of a campaign: its file's bytes and those of every file it reads
+/// (scenarios, their model files, the base controller and its design), so that a resume
+/// against changed inputs is refused, not silently mixed.
+std::string inputsHash(const config::CampaignFile& c) {
+  std::string all = c.text;
+  const auto add = [&all](const std::string& file) {
+    if (file.empty()) return;
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    all += '\0' + file + '\0' + ss.str();
+  };
+  for (const auto& s : c.scenarios) add(s.file), add(s.scenario.model_file);
+  add(c.controller_file);
+  if (c.base.kind == config::ControllerFile::Kind::Dilqrc) add(c.base.dilqrc.design_file);
+  return hex64(fnv1a64(all));
+}
+}  // namespace
+
 CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
   const auto t_start = std::chrono::steady_clock::now();
   const int threads = o.threads >= 0 ? o.threads : c.threads;
@@ -261,7 +281,7 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
   const fs::path dir =
       fs::path(o.results_root) / c.name / (o.run_id.empty() ? util::timestamp() : o.run_id);
   const fs::path jpath = dir / "journal.jsonl";
-  const std::string hash = hex64(fnv1a64(c.text));
+  const std::string hash = inputsHash(c);
 
   JournalContents old;
   if (o.resume) {
@@ -269,7 +289,8 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
     old = readJournal(jpath.string());
     if (old.header.value("hash", "") != hash)
       throw InputError(jpath.string(), "hash",
-                       "the journal was written for a different campaign file (hash " +
+                       "the journal was written for different campaign inputs (the campaign, "
+                       "scenario, model, controller or design files changed; hash " +
                            old.header.value("hash", "?") + ", " + c.file + " has " + hash + ")");
   } else {
     if (fs::exists(jpath))
@@ -433,8 +454,16 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
     bc.file = (dir / "best_controller.yaml").string();
     if (bc.kind == config::ControllerFile::Kind::Dilqrc)
       bc.dilqrc.design_file = (dir / "best_design.yaml").string();
-    const AnyController ctl = buildController(bc).controller;
+    std::string why;
+    const std::optional<AnyController> built = designCandidate(bc, &why);
+    if (!built) {  // every candidate of a phase failed its design: nothing to simulate
+      fs::create_directories(dir / "best");
+      writeText(dir / "best" / "NOT_SIMULATED.txt",
+                "The best candidate has no valid design: " + why + "\n");
+    }
     for (const auto& s : c.scenarios) {
+      if (!built) break;
+      const AnyController& ctl = *built;
       const auto t0 = std::chrono::steady_clock::now();
       const Evaluation ev = evaluate(s.scenario, ctl, /*record_full=*/true);
       const double wall =

@@ -889,10 +889,13 @@ Verification verify(const std::string& path, double expected_Ts) {
       if (!(lo_->values[i] < hi_->values[i]) || lo_->values[i] < -1 || hi_->values[i] > 1)
         return refuse(std::string("u_min") + sx + ": expected -1 <= u_min < u_max <= 1");
   }
+  const Variable* gain_name = findVar(vars, "gain_name");
+  const Variable* gain_checksum = findVar(vars, "gain_checksum");
+  if (!gain_name || !gain_checksum)
+    return refuse("gain_name, gain_checksum: expected both (written by every export)");
   std::ostringstream o;
-  o << r.format << " gain export " << findVar(vars, "gain_name")->text << ": " << vars.size()
-    << " variables, variables_sha256 ok, from gain file " << findVar(vars, "gain_checksum")->text
-    << "\n";
+  o << r.format << " gain export " << gain_name->text << ": " << vars.size()
+    << " variables, variables_sha256 ok, from gain file " << gain_checksum->text << "\n";
   // Cross-check against the JSON next to it, when present.
   const fs::path json = fs::path(path).replace_extension(".json");
   if (fs::exists(json)) {

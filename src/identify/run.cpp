@@ -75,6 +75,14 @@ Series window(const Series& s, double from, double to) {
   return s.slice(a, b);
 }
 
+/// A window or split of the data must keep enough samples to fit or simulate.
+void requireSamples(const Series& s, const std::string& file, const char* key, const char* what) {
+  if (s.size() < 3)
+    throw InputError(file, key,
+                     std::string("expected at least 3 samples in the ") + what + ", got " +
+                         std::to_string(s.size()) + " (is the time window inside the data?)");
+}
+
 struct Fits {
   std::array<double, 4> est{}, val{}, kstep_val{}, kstep_est{};
 };
@@ -219,9 +227,11 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
       const std::size_t n = all.size(),
                         cut = static_cast<std::size_t>(std::lround(n * (1 - c.validation_split)));
       est = all.slice(0, cut), val = all.slice(cut, n), have_val = true;
+      requireSamples(val, c.estimation.file, "validation_split", "validation part");
     } else if (c.validation) {
       val = readSeries(c.validation->file, c.validation->mapping, c.read, warnings);
       val = window(val, c.validation->from_s, c.validation->to_s);
+      requireSamples(val, c.validation->file, "validation.range_s", "validation window");
       if (c.validation->file != c.estimation.file) copyIn(c.validation->file);
       if (std::abs(val.Ts - est.Ts) > 1e-9 * est.Ts)
         throw InputError(c.validation->file, "time",
@@ -229,6 +239,7 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
                              g(val.Ts) + " s");
       have_val = true;
     }
+    requireSamples(est, c.estimation.file, "estimation.range_s", "estimation data");
     for (const auto& w : warnings) log << "warning: " << w << "\n";
     log << "estimation data: " << est.size() << " samples at Ts = " << est.Ts << " s ("
         << est.size() * est.Ts << " s), " << c.fit.free.size() << " free parameters\n";

@@ -4,6 +4,7 @@
 // linear interpolation and linear extrapolation (as Simulink's 1-D lookup) or a pair of
 // polynomials whose argument is clamped to a speed range.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -108,7 +109,8 @@ class Characteristic {
   /// binary search's unpredictable branches (the hot path of every simulation step).
   std::ptrdiff_t segment(double wv) const {
     const std::ptrdiff_t last = static_cast<std::ptrdiff_t>(speed_.size()) - 2;
-    if (!(wv >= speed_.front())) return 0;  // below the table, or NaN
+    if (std::isnan(wv)) return last;        // as upper_bound (the value is NaN anyway)
+    if (!(wv >= speed_.front())) return 0;  // below the table
     if (wv >= speed_.back()) return last;
     const double f = (wv - bucket_w0_) * bucket_inv_h_;
     const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(bucket_.size());

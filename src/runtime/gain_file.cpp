@@ -1,5 +1,6 @@
 #include "runtime/gain_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -281,6 +282,29 @@ CcpidcGains ccpidc(const Value& doc, double Ts) {
   return g;
 }
 
+/// Spectral radius of the n x n row-major F, estimated as ||F^4096||^(1/4096) by repeated
+/// squaring with rescaling (no eigen-solver in the runtime). It approaches the radius from above
+/// (non-normality c adds a factor c^(1/4096)); an observer pole at 0.9975 (0.25x slow poles at
+/// 10 ms) is still told apart from 1 for c up to ~2e4.
+double spectralRadiusEstimate(const std::vector<double>& F, int n) {
+  std::vector<double> m(F), t(F.size());
+  double log_scale = 0;
+  for (int k = 0; k < 12; ++k) {
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        double acc = 0;
+        for (int l = 0; l < n; ++l) acc += m[i * n + l] * m[l * n + j];
+        t[i * n + j] = acc;
+      }
+    double big = 0;
+    for (double v : t) big = std::max(big, std::abs(v));
+    if (!(big > 0)) return 0;  // nilpotent
+    for (std::size_t i = 0; i < t.size(); ++i) m[i] = t[i] / big;
+    log_scale = 2 * log_scale + std::log(big);
+  }
+  return std::exp(log_scale / 4096.0);
+}
+
 GainFile content(const Value& doc, const LoadOptions& o) {
   GainFile f;
   f.schema_version = kGainSchemaVersion;
@@ -297,8 +321,32 @@ GainFile content(const Value& doc, const LoadOptions& o) {
   const Value& safety = member(doc, "", "safety");
   if (!safety.isObject()) fail("safety", "expected an object");
   f.forced = boolAt(safety, "safety", "forced");
+  // The exporter's verdict: refused gains are only loaded when the export was forced.
+  const bool passed = boolAt(safety, "safety", "passed");
+  if (!passed && !f.forced)
+    fail("safety.passed", "false without safety.forced: the exporter refused these gains");
+  const Value& violations = member(safety, "safety", "violations");
+  if (!violations.isArray()) fail("safety.violations", "expected an array");
+  if (passed && !violations.array.empty())
+    fail("safety.violations", "expected none when safety.passed is true");
   for (const char* key : {"analysis", "provenance"})
     if (!member(doc, "", key).isObject()) fail(key, "expected an object");
+  // The stored sampled closed loops must be stable (unless forced).
+  if (const Value* loops = member(doc, "", "analysis").find("loops"); loops && loops->isArray()) {
+    for (std::size_t i = 0; i < loops->array.size(); ++i) {
+      const Value* ev = loops->array[i].find("eigenvalues_sampled");
+      if (!ev || !ev->isArray()) continue;
+      for (const Value& z : ev->array) {
+        if (!z.isArray() || z.array.size() != 2 || !z.array[0].isNumber() || !z.array[1].isNumber())
+          fail("analysis.loops[" + std::to_string(i) + "].eigenvalues_sampled",
+               "expected [re, im] pairs");
+        const double m = std::hypot(z.array[0].number, z.array[1].number);
+        if (!(m < 1) && !f.forced)
+          fail("analysis.loops[" + std::to_string(i) + "].eigenvalues_sampled",
+               "an eigenvalue of modulus " + num(m) + " >= 1: the closed loop is unstable");
+      }
+    }
+  }
   if (f.controller == "dilqrc") {
     const std::string m = stringAt(disc, "discretisation", "observer");
     if (m != "zoh") fail("discretisation.observer", "expected \"zoh\" (what the runtime executes)");
@@ -307,6 +355,12 @@ GainFile content(const Value& doc, const LoadOptions& o) {
     for (std::size_t i = 0; i < bl.array.size(); ++i)
       f.blocks.push_back(block(bl.array[i], "blocks[" + std::to_string(i) + "]", f.Ts));
     checkDilqrcStructure(f);
+    for (std::size_t i = 0; i < f.blocks.size(); ++i) {
+      const double rho = spectralRadiusEstimate(f.blocks[i].F, f.blocks[i].nx);
+      if (!(rho < 1) && !f.forced)
+        fail("blocks[" + std::to_string(i) + "].F",
+             "the observer is unstable (spectral radius ~" + num(rho) + " >= 1)");
+    }
     if (doc.find("ccpidc")) fail("ccpidc", "not allowed in a dilqrc file");
   } else if (f.controller == "ccpidc") {
     if (f.structure != "cross_coupled")

@@ -190,7 +190,24 @@ TEST(Campaign, ResumeRefusesJournalOfAnotherCampaignFile) {
   o.resume = true;
   o.after_batch = nullptr;
   expectInputError([&] { engine::runCampaign(engine::loadCampaign(f), o); }, "hash",
-                   "different campaign file");
+                   "different campaign inputs");
+}
+
+// The same for an input the campaign reads: its scenario file edited between the runs.
+TEST(Campaign, ResumeRefusesJournalWhenAScenarioChanged) {
+  const fs::path scen = tmpDir() / "step10b.yaml";
+  fs::copy_file(tmpDir() / "step10.yaml", scen, fs::copy_options::overwrite_existing);
+  std::string text = campaignText();
+  text.replace(text.find("step10.yaml"), 11, "step10b.yaml");
+  const std::string f = writeCampaign("hash_scen.yaml", text);
+  auto o = opts("hs");
+  o.after_batch = [](const engine::BatchReport&) { return false; };
+  engine::runCampaign(engine::loadCampaign(f), o);
+  std::ofstream(scen, std::ios::app) << "# edited\n";
+  o.resume = true;
+  o.after_batch = nullptr;
+  expectInputError([&] { engine::runCampaign(engine::loadCampaign(f), o); }, "hash",
+                   "different campaign inputs");
 }
 
 TEST(Campaign, DesignFailureIsAFiniteScoredPenalty) {

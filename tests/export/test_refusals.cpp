@@ -250,3 +250,40 @@ TEST(CcpidcSafety, LoopMatrixMatchesTheRuntimeStep) {
 }
 
 }  // namespace
+
+namespace {
+class GainFileContent : public GainFileRefusal {};
+}  // namespace
+
+// A re-signed file whose content says the exporter refused it, or whose observer or stored
+// sampled closed loop is unstable, is refused (the checksum is no authority on content).
+TEST_F(GainFileContent, RefusedVerdictUnstableObserverOrLoop) {
+  const auto a = parseGainFile(resigned(replaced(text(), "\"passed\": true", "\"passed\": false")));
+  ASSERT_FALSE(a.status.ok);
+  EXPECT_EQ(a.status.field, "safety.passed");
+
+  // F of the first block: its first entry made 5 (eigenvalue far outside the unit circle).
+  const auto r = json::parse(text());
+  const json::Value& f00 = r.value.find("blocks")->array[0].find("F")->find("value")->array[0];
+  const std::string f = json::formatNumber(f00.array[0].number);
+  const std::string key = "\"F\"";
+  std::string t = text();
+  const auto at = t.find(f, t.find(key));
+  ASSERT_NE(at, std::string::npos);
+  t.replace(at, f.size(), "5");
+  const auto b = parseGainFile(resigned(t));
+  ASSERT_FALSE(b.status.ok);
+  EXPECT_EQ(b.status.field, "blocks[0].F");
+  EXPECT_NE(b.status.reason.find("unstable"), std::string::npos);
+
+  // A stored sampled eigenvalue moved onto the unit circle.
+  const json::Value& z =
+      r.value.find("analysis")->find("loops")->array[0].find("eigenvalues_sampled")->array[0];
+  const std::string re = json::formatNumber(z.array[0].number);
+  const auto c = parseGainFile(resigned(replaced(text(), "[" + re + ",", "[1.0,")));
+  ASSERT_FALSE(c.status.ok);
+  EXPECT_EQ(c.status.field, "analysis.loops[0].eigenvalues_sampled");
+
+  // The untouched file loads: the estimate tells the slow observer (0.25x) from 1.
+  EXPECT_TRUE(parseGainFile(text()).status.ok);
+}
