@@ -331,7 +331,7 @@ GainFile content(const Value& doc, const LoadOptions& o) {
     fail("safety.violations", "expected none when safety.passed is true");
   for (const char* key : {"analysis", "provenance"})
     if (!member(doc, "", key).isObject()) fail(key, "expected an object");
-  // The stored sampled closed loops must be stable (unless forced).
+  // The stored sampled closed loops must be stable (LoadOptions::accept_unstable overrides).
   if (const Value* loops = member(doc, "", "analysis").find("loops"); loops && loops->isArray()) {
     for (std::size_t i = 0; i < loops->array.size(); ++i) {
       const Value* ev = loops->array[i].find("eigenvalues_sampled");
@@ -341,7 +341,7 @@ GainFile content(const Value& doc, const LoadOptions& o) {
           fail("analysis.loops[" + std::to_string(i) + "].eigenvalues_sampled",
                "expected [re, im] pairs");
         const double m = std::hypot(z.array[0].number, z.array[1].number);
-        if (!(m < 1) && !f.forced)
+        if (!(m < 1) && !o.accept_unstable)
           fail("analysis.loops[" + std::to_string(i) + "].eigenvalues_sampled",
                "an eigenvalue of modulus " + num(m) + " >= 1: the closed loop is unstable");
       }
@@ -357,7 +357,7 @@ GainFile content(const Value& doc, const LoadOptions& o) {
     checkDilqrcStructure(f);
     for (std::size_t i = 0; i < f.blocks.size(); ++i) {
       const double rho = spectralRadiusEstimate(f.blocks[i].F, f.blocks[i].nx);
-      if (!(rho < 1) && !f.forced)
+      if (!(rho < 1) && !o.accept_unstable)
         fail("blocks[" + std::to_string(i) + "].F",
              "the observer is unstable (spectral radius ~" + num(rho) + " >= 1)");
     }

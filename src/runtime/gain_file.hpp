@@ -7,8 +7,10 @@
 // member; then the content: every required field present with the expected type, unit and
 // dimensions; every gain a finite number within both the file's [min, max] and this loader's
 // hard bounds; saturation limits inside [−1, 1] with u_min < u_max and the trim input between
-// them; one sample time everywhere, equal to the rig's when one is given; finally the runtime
-// structs are built and must be valid(). Any failure: a Status naming the field and the reason,
+// them; one sample time everywhere, equal to the rig's when one is given; the file's safety
+// verdict (passed, or forced); stable stored sampled closed loops and observers (|z| < 1,
+// unless LoadOptions::accept_unstable); finally the runtime structs are built and must be
+// valid(). Any failure: a Status naming the field and the reason,
 // and nothing is returned or written to the caller's gains (extract() assigns only on success).
 #pragma once
 
@@ -63,6 +65,9 @@ struct GainFile {
 
 struct LoadOptions {
   double expected_Ts = 0.0;  ///< > 0: the file's sample time must equal it (relative 1e-12)
+  /// An unstable observer (F) or stored sampled closed loop is refused, even in a file exported
+  /// with --force (which only overrides the margin thresholds), unless this is set.
+  bool accept_unstable = false;
 };
 
 struct LoadResult {

@@ -275,6 +275,9 @@ TEST_F(GainFileContent, RefusedVerdictUnstableObserverOrLoop) {
   ASSERT_FALSE(b.status.ok);
   EXPECT_EQ(b.status.field, "blocks[0].F");
   EXPECT_NE(b.status.reason.find("unstable"), std::string::npos);
+  LoadOptions accept;
+  accept.accept_unstable = true;  // explicit opt-in of the rig integrator only
+  EXPECT_TRUE(parseGainFile(resigned(t), accept).status.ok);
 
   // A stored sampled eigenvalue moved onto the unit circle.
   const json::Value& z =
