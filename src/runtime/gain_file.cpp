@@ -213,19 +213,21 @@ void checkDilqrcStructure(const GainFile& f) {
   if (f.structure == "coupled") {
     if (f.blocks[0].ny == 2) {
       DilqrcGains<6, 2, 2> g;
-      s = toGains(f.blocks[0], g);
+      s = toGains(f.blocks[0], g, "blocks[0]");
     } else {
       DilqrcGains<6, 2, 4> g;
-      s = toGains(f.blocks[0], g);
+      s = toGains(f.blocks[0], g, "blocks[0]");
     }
   } else {
-    for (const DilqrcBlock& b : f.blocks) {
+    for (std::size_t i = 0; i < f.blocks.size(); ++i) {
+      const DilqrcBlock& b = f.blocks[i];
+      const std::string where = "blocks[" + std::to_string(i) + "]";
       if (b.ny == 1) {
         DilqrcGains<3, 1, 1> g;
-        s = toGains(b, g);
+        s = toGains(b, g, where);
       } else {
         DilqrcGains<3, 1, 2> g;
-        s = toGains(b, g);
+        s = toGains(b, g, where);
       }
       if (!s.ok) break;
     }

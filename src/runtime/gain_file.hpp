@@ -91,13 +91,14 @@ struct DecoupledDilqrcGains {
 };
 
 /// Copies a block into the runtime struct; sizes must match. Writes `out` only on success.
+/// `where` names the block in errors (e.g. "blocks[1]").
 template <int NX, int NU, int NY>
-Status toGains(const DilqrcBlock& b, DilqrcGains<NX, NU, NY>& out) {
+Status toGains(const DilqrcBlock& b, DilqrcGains<NX, NU, NY>& out, const std::string& where) {
   if (b.nx != NX || b.nu != NU || b.ny != NY)
-    return Status::fail(b.name, "expected nx, nu, ny = " + std::to_string(NX) + ", " +
-                                    std::to_string(NU) + ", " + std::to_string(NY) + ", got " +
-                                    std::to_string(b.nx) + ", " + std::to_string(b.nu) + ", " +
-                                    std::to_string(b.ny));
+    return Status::fail(where + " (" + b.name + ")",
+                        "expected nx, nu, ny = " + std::to_string(NX) + ", " + std::to_string(NU) +
+                            ", " + std::to_string(NY) + ", got " + std::to_string(b.nx) + ", " +
+                            std::to_string(b.nu) + ", " + std::to_string(b.ny));
   DilqrcGains<NX, NU, NY> g;
   for (std::size_t i = 0; i < static_cast<std::size_t>(NU); ++i) {
     for (std::size_t j = 0; j < static_cast<std::size_t>(NX); ++j) g.K[i][j] = b.K[i * NX + j];
@@ -115,7 +116,8 @@ Status toGains(const DilqrcBlock& b, DilqrcGains<NX, NU, NY>& out) {
   g.Kb = b.Kb;
   g.Ts = b.Ts;
   if (!g.valid() || !Dilqrc<NX, NU, NY>(g).valid())
-    return Status::fail(b.name, "gains rejected by the runtime step (DilqrcGains::valid)");
+    return Status::fail(where + " (" + b.name + ")",
+                        "gains rejected by the runtime step (DilqrcGains::valid)");
   out = g;
   return {};
 }
@@ -127,8 +129,8 @@ Status extract(const GainFile& f, DecoupledDilqrcGains<NYH, NYV>& out) {
     return Status::fail(
         "structure", "expected a decoupled DILQRC file, got " + f.controller + " / " + f.structure);
   DecoupledDilqrcGains<NYH, NYV> g;
-  if (Status s = toGains(f.blocks[0], g.h); !s.ok) return s;
-  if (Status s = toGains(f.blocks[1], g.v); !s.ok) return s;
+  if (Status s = toGains(f.blocks[0], g.h, "blocks[0]"); !s.ok) return s;
+  if (Status s = toGains(f.blocks[1], g.v, "blocks[1]"); !s.ok) return s;
   out = g;
   return {};
 }
@@ -139,7 +141,7 @@ Status extract(const GainFile& f, DilqrcGains<6, 2, NY>& out) {
   if (f.controller != "dilqrc" || f.structure != "coupled" || f.blocks.size() != 1)
     return Status::fail(
         "structure", "expected a coupled DILQRC file, got " + f.controller + " / " + f.structure);
-  return toGains(f.blocks[0], out);
+  return toGains(f.blocks[0], out, "blocks[0]");
 }
 
 /// CCPIDC gains; `out` is written only on success.
@@ -151,7 +153,9 @@ template <class Target>
 Status loadInto(const std::string& path, Target& target, const LoadOptions& o = {}) {
   const LoadResult r = loadGainFile(path, o);
   if (!r.status.ok) return r.status;
-  return extract(r.file, target);
+  Status s = extract(r.file, target);
+  if (!s.ok) s.field = path + ": " + s.field;  // as loadGainFile's own messages
+  return s;
 }
 
 }  // namespace tras::runtime

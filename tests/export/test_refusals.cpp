@@ -115,7 +115,7 @@ TEST_F(GainFileRefusal, WrongDimensions) {
   target.h.Kb = 42.0;
   const auto st = tras::runtime::extract(ok.file, target);
   EXPECT_FALSE(st.ok);
-  EXPECT_EQ(st.field, "horizontal");
+  EXPECT_EQ(st.field, "blocks[0] (horizontal)");
   EXPECT_EQ(target.h.Kb, 42.0);
 }
 

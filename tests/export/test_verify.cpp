@@ -31,6 +31,22 @@ std::string kText(const tras::exporter::GainSet& gs) {
   return tras::runtime::json::formatNumber(gs.gains.blocks[0].K[0]);
 }
 
+// A multi-line description stays inside the comment header of the .m and .h files.
+TEST(Verify, MultiLineDescriptionStaysInTheCommentHeader) {
+  Exported e{tras::test::tempDir("gains_verify_ml"), tras::test::gainSetOf("dilqrc_paper", true)};
+  e.gs.gains.description = "first line\nsecond line\r\nthird";
+  tras::test::writeFile(e.dir / "g.json", tras::exporter::toJson(e.gs));
+  tras::test::writeFile(e.dir / "g.m", tras::exporter::toMScript(e.gs));
+  tras::test::writeFile(e.dir / "g.h", tras::exporter::toCHeader(e.gs));
+  for (const char* ext : {"m", "h"}) {
+    const auto v = verify((e.dir / (std::string("g.") + ext)).string(), 0.01);
+    EXPECT_TRUE(v.ok) << ext << ": " << v.error;
+  }
+  const std::string m = tras::exporter::toMScript(e.gs);
+  EXPECT_NE(m.find("\n% second line"), std::string::npos);
+  EXPECT_NE(m.find("\n% third"), std::string::npos);
+}
+
 TEST(Verify, AcceptsAllFourFormats) {
   const Exported e = exportAll("dilqrc_paper");
   for (const char* ext : {"json", "m", "h", "mat"}) {
