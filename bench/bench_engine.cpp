@@ -57,8 +57,8 @@ BENCHMARK(BM_DesignOnly)->Unit(benchmark::kMicrosecond);
 void BM_ClosedLoopSimulation(benchmark::State& st) {
   Fixture& f = fixture();
   const engine::BuiltController bc = engine::buildController(f.c);
-  const sim::ClosedLoopInputs in = config::closedLoopInputs(f.s);
-  sim::ClosedLoopOptions opt = config::closedLoopOptions(f.s);
+  const sim::ClosedLoopInputs in = engine::closedLoopInputs(f.s);
+  sim::ClosedLoopOptions opt = engine::closedLoopOptions(f.s);
   opt.record_full = st.range(0) != 0;
   const auto& m = std::get<model::IntecoModel<double>>(f.s.model.model);
   const auto& ctrl0 = std::get<sim::DecoupledDilqrc<1, 1>>(bc.controller);
@@ -86,7 +86,9 @@ void BM_BatchEvaluation(benchmark::State& st) {
       engine::loadCampaign(kSrc + "/scenarios/campaigns/paper.yaml");
   static const engine::CampaignContext ctx = engine::prepareContext(c);
   const std::vector<std::size_t> params{0, 1};  // horizontal.Q11, horizontal.R (log10)
-  std::vector<config::ControllerFile> batch;
+  const std::vector<config::SearchParameter> ps{c.search[params[0]], c.search[params[1]]};
+  const engine::ControllerSpec base = engine::controllerSpec(c.base);
+  std::vector<engine::ControllerSpec> batch;
   for (int i = 0; i < 50; ++i) {
     const double u = (i % 10) / 9.0, v = (i / 10) / 4.0;
     const double q = std::pow(10.0, std::log10(c.search[0].lower) +
@@ -94,7 +96,7 @@ void BM_BatchEvaluation(benchmark::State& st) {
     const double r = std::pow(10.0, std::log10(c.search[1].lower) +
                                         v * std::log10(c.search[1].upper / c.search[1].lower));
     const std::vector<double> values{q, r};
-    batch.push_back(engine::applyParameters(c, c.base, params, values));
+    batch.push_back(engine::applyParameters(base, ps, values));
   }
   for (auto _ : st) {
     auto scores =

@@ -59,10 +59,7 @@ int simulateClosedLoop(const Options& o, const config::Scenario& s) {
     throw InputError(o.scenario, "reference",
                      "a closed-loop scenario needs --controller FILE (a tras-controller/1 file)");
   const config::ControllerFile cf = config::loadControllerFile(o.controller);
-  if (std::abs(cf.Ts - s.Ts) > 1e-12)
-    throw InputError(o.controller, "Ts",
-                     "expected the scenario's sample time " + std::to_string(s.Ts) + " s, got " +
-                         std::to_string(cf.Ts) + " s");
+  engine::checkSampleTime(s, cf.Ts, o.controller);
   const engine::BuiltController bc = engine::buildController(cf);
   const auto t0 = std::chrono::steady_clock::now();
   const engine::Evaluation ev = engine::evaluate(s, bc.controller);

@@ -18,6 +18,14 @@ const char* const kDilqrcFields[] = {
 const char* const kPids[] = {"h_to_uh", "v_to_uv", "h_to_uv", "v_to_uh"};
 const char* const kPidFields[] = {"kp", "ki", "kd", "tf"};
 
+/// Index of `word` in a list of names (the name was validated before).
+template <std::size_t N>
+int indexOf(const char* const (&names)[N], const std::string& word) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (word == names[i]) return static_cast<int>(i);
+  return 0;
+}
+
 std::string joined(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -41,12 +49,16 @@ SearchParameter parameter(const Node& n, ControllerFile::Kind kind) {
   for (const auto& v : valid) ok = ok || v == p.name;
   if (!ok) n["name"].fail("unknown parameter '" + p.name + "'; expected one of " + joined(valid));
   const auto dot = p.name.find('.');
-  const std::string head = p.name.substr(0, dot);
-  p.field = p.name.substr(dot + 1);
-  if (kind == ControllerFile::Kind::Dilqrc)
-    p.plane = head;
-  else
-    p.plane = (head == "h_to_uh" || head == "v_to_uh") ? "horizontal" : "vertical";
+  const std::string head = p.name.substr(0, dot), field = p.name.substr(dot + 1);
+  if (kind == ControllerFile::Kind::Dilqrc) {
+    p.plane = head == "horizontal" ? model::Plane::Horizontal : model::Plane::Vertical;
+    p.setting = static_cast<Setting>(indexOf(kDilqrcFields, field));
+  } else {
+    p.pid = indexOf(kPids, head);
+    p.plane = (head == "h_to_uh" || head == "v_to_uh") ? model::Plane::Horizontal
+                                                       : model::Plane::Vertical;
+    p.setting = static_cast<Setting>(static_cast<int>(Setting::Kp) + indexOf(kPidFields, field));
+  }
   // number() already refuses non-finite values ("expected a finite number").
   p.lower = n["lower"].number();
   p.upper = n["upper"].number();
@@ -242,12 +254,24 @@ CampaignFile loadCampaignFile(const std::string& file) {
       se.fail("expected either " + p + ".q_i or " + p + ".qi_over_Q11, not both");
   }
   if (c.base.kind == ControllerFile::Kind::Dilqrc)
-    for (const auto& p : c.search) {
-      const int n = static_cast<int>(
-          c.base.dilqrc.design.planes[p.plane == "horizontal" ? 0 : 1].spec.Q.rows());
-      if ((p.field == "Q22" && n < 2) || (p.field == "Q33" && n < 3))
-        se.fail("parameter '" + p.name + "' does not exist: the " + p.plane + " plant has " +
+    for (std::size_t i = 0; i < c.search.size(); ++i) {
+      const SearchParameter& p = c.search[i];
+      const int plane = static_cast<int>(p.plane);
+      const control::PlaneDesignSpec& spec = c.base.dilqrc.design.planes[plane].spec;
+      const int n = static_cast<int>(spec.Q.rows());
+      const std::string pname = kPlanes[plane];
+      if ((p.setting == Setting::Q22 && n < 2) || (p.setting == Setting::Q33 && n < 3))
+        se.fail("parameter '" + p.name + "' does not exist: the " + pname + " plant has " +
                 std::to_string(n) + " states");
+      // Searching a factor on another observer kind would silently replace that observer.
+      if (p.setting == Setting::ObserverFactor &&
+          spec.observer.kind != control::ObserverSpec::Kind::Factor)
+        se.at(i)["name"].fail(
+            "parameter '" + p.name + "' needs observer: {factor: F} in the base design's " + pname +
+            " plane, which has " +
+            (spec.observer.kind == control::ObserverSpec::Kind::Kalman ? "a Kalman filter"
+                                                                       : "explicit poles") +
+            " (searching the factor would replace it)");
     }
 
   if (root.has("objective")) c.objective = objective(root["objective"]);

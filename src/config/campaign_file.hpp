@@ -37,6 +37,7 @@
 
 #include "config/controller_file.hpp"
 #include "config/scenario.hpp"
+#include "model/types.hpp"
 
 namespace tras::config {
 
@@ -49,10 +50,29 @@ struct CampaignScenario {
 enum class CampaignMode { Decoupled, Joint };
 enum class SearchScale { Linear, Log };
 
+/// What a search parameter sets, typed at load time (applying a candidate is a switch on this,
+/// never a string compare). DILQRC settings per plane; CCPIDC gains of one of the four PIDs.
+enum class Setting {
+  Q11,
+  Q22,
+  Q33,
+  R,
+  QI,
+  ObserverFactor,
+  Kb,
+  Log10Q11OverR,
+  QiOverQ11,  // DILQRC
+  Kp,
+  Ki,
+  Kd,
+  Tf  // CCPIDC
+};
+
 struct SearchParameter {
-  std::string name;             ///< e.g. "horizontal.Q11", "h_to_uh.kp"
-  std::string plane;            ///< "horizontal" or "vertical"
-  std::string field;            ///< the part after the dot
+  std::string name;  ///< as written, e.g. "horizontal.Q11", "h_to_uh.kp"
+  model::Plane plane = model::Plane::Horizontal;  ///< the plane whose phase tunes it
+  Setting setting = Setting::Q11;
+  int pid = -1;                 ///< CCPIDC: 0 h_to_uh, 1 v_to_uv, 2 h_to_uv, 3 v_to_uh
   double lower = 0, upper = 1;  ///< physical bounds
   SearchScale scale = SearchScale::Linear;
 };

@@ -4,10 +4,13 @@
 #include <filesystem>
 
 #include "config/csv.hpp"
+#include "config/node.hpp"
 #include "util/error.hpp"
 
 namespace tras::config {
+namespace {
 
+/// A signal mapping ({type: step|sine|...}); shared by inputs and references.
 sim::Signal parseSignal(const Node& n) {
   if (!n.isMap()) n.fail("expected a signal mapping with 'type'");
   const std::string type = n["type"].choice(
@@ -78,6 +81,8 @@ sim::Signal parseSignal(const Node& n) {
     if (!(t.t[i] > t.t[i - 1])) n["t"].at(i).fail("expected strictly increasing times");
   return t;
 }
+
+}  // namespace
 
 int OpenLoopScenario::steps() const {
   return static_cast<int>(std::llround(duration / Ts));
@@ -223,44 +228,6 @@ Scenario loadOpenLoopScenario(const std::string& file) {
   if (!s.open_loop)
     throw InputError(file, "input", "expected an open-loop scenario (an `input:` section)");
   return s;
-}
-
-sim::ClosedLoopInputs closedLoopInputs(const Scenario& s) {
-  const int n = s.steps() + 1;
-  sim::ClosedLoopInputs in;
-  in.r_h = sim::sample(s.closed.r_h, s.Ts, n);
-  in.r_v = sim::sample(s.closed.r_v, s.Ts, n);
-  in.d_in.assign(n, {0, 0});
-  in.d_out.assign(n, {0, 0});
-  for (const Disturbance& d : s.closed.disturbances) {
-    auto& target = d.kind == Disturbance::Kind::Input ? in.d_in : in.d_out;
-    const int j = d.plane == model::Plane::Horizontal ? 0 : 1;
-    for (int k = 0; k < n; ++k) {
-      const double t = k * s.Ts;
-      const bool on = t >= d.time - 1e-12 && (d.width <= 0 || t < d.time + d.width - 1e-12);
-      if (on) target[k][j] += d.amplitude;
-    }
-  }
-  const auto nh = sim::sampleNoise(s.closed.noise_h, s.Ts, n);
-  const auto nv = sim::sampleNoise(s.closed.noise_v, s.Ts, n);
-  in.noise.resize(n);
-  for (int k = 0; k < n; ++k) in.noise[k] = {nh[k], nv[k]};
-  return in;
-}
-
-sim::ClosedLoopOptions closedLoopOptions(const Scenario& s) {
-  sim::ClosedLoopOptions o;
-  o.Ts = s.Ts;
-  o.delay_samples = s.closed.delay_samples;
-  o.angle_quantum = s.closed.encoder_counts_per_turn > 0
-                        ? 2.0 * 3.14159265358979323846 / s.closed.encoder_counts_per_turn
-                        : 0.0;
-  o.rpm_quantum = s.closed.rpm_step;
-  o.u_min = s.closed.u_min;
-  o.u_max = s.closed.u_max;
-  o.fail_at_end_stop = s.closed.fail_at_end_stop;
-  o.max_rotor_rpm = s.closed.max_rotor_rpm;
-  return o;
 }
 
 Scenario loadScenario(const std::string& file) {

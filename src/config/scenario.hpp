@@ -6,7 +6,6 @@
 #include <string>
 
 #include "config/model_file.hpp"
-#include "config/node.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/noise.hpp"
 #include "sim/open_loop.hpp"
@@ -63,13 +62,5 @@ using OpenLoopScenario = Scenario;
 Scenario loadScenario(const std::string& file);
 /// Same, and refuses a closed-loop scenario.
 Scenario loadOpenLoopScenario(const std::string& file);
-
-/// The sampled references, disturbances and noise of a closed-loop scenario (N + 1 samples).
-sim::ClosedLoopInputs closedLoopInputs(const Scenario& s);
-/// Run options (Ts, delay, quantisation, limits) of a closed-loop scenario.
-sim::ClosedLoopOptions closedLoopOptions(const Scenario& s);
-
-/// Parses a signal mapping ({type: step|sine|...}); shared by inputs and references.
-sim::Signal parseSignal(const Node& n);
 
 }  // namespace tras::config

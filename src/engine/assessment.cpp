@@ -29,10 +29,7 @@ struct Entry {
 
 AssessedRun runOne(const config::Scenario& s, const std::string& stem, const Entry& e,
                    const fs::path& dir) {
-  if (std::abs(e.controller.Ts - s.Ts) > 1e-12)
-    throw InputError(
-        e.controller.file, "Ts",
-        "expected the scenario's sample time " + std::to_string(s.Ts) + " s (" + s.file + ")");
+  checkSampleTime(s, e.controller.Ts, e.controller.file);
   const BuiltController bc = buildController(e.controller);
   const auto t0 = std::chrono::steady_clock::now();
   const Evaluation ev = evaluate(s, bc.controller, /*record_full=*/true);

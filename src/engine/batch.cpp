@@ -10,7 +10,7 @@
 
 namespace tras::engine {
 
-std::vector<CandidateScore> evaluateBatch(const std::vector<config::ControllerFile>& candidates,
+std::vector<CandidateScore> evaluateBatch(const std::vector<ControllerSpec>& candidates,
                                           const CampaignContext& ctx, Phase phase, int threads) {
   const std::size_t n = candidates.size(), s = ctx.scenarios.size();
   std::vector<std::optional<AnyController>> ctrl(n);

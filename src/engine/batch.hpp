@@ -9,11 +9,12 @@
 #include <vector>
 
 #include "engine/campaign_candidate.hpp"
+#include "engine/controller_spec.hpp"
 
 namespace tras::engine {
 
 /// threads ≤ 0: TBB's default concurrency (all cores); more than the cores is capped to them.
-std::vector<CandidateScore> evaluateBatch(const std::vector<config::ControllerFile>& candidates,
+std::vector<CandidateScore> evaluateBatch(const std::vector<ControllerSpec>& candidates,
                                           const CampaignContext& ctx, Phase phase, int threads);
 
 }  // namespace tras::engine

@@ -6,11 +6,14 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include "config/node.hpp"
 #include "engine/batch.hpp"
 #include "engine/journal.hpp"
+#include "engine/problem.hpp"
 #include "engine/run_files.hpp"
 #include "util/error.hpp"
 #include "util/names.hpp"
@@ -33,12 +36,12 @@ json planeJson(const PlaneSummary& p) {
   return {{"st", p.st}, {"ov", p.ov}, {"iae", p.iae}};
 }
 
-json evalLine(const config::CampaignFile& c, std::size_t index, const PhasePlan& plan,
+json evalLine(const config::CampaignFile& c, std::size_t index, const TuningProblem& problem,
               std::size_t iteration, const tuners::Point& x, const std::vector<double>& values,
               const CandidateScore& s) {
   json params = json::object();
-  for (std::size_t k = 0; k < plan.params.size(); ++k)
-    params[c.search[plan.params[k]].name] = values[k];
+  for (std::size_t k = 0; k < problem.parameters().size(); ++k)
+    params[problem.parameters()[k].name] = values[k];
   json sc = json::array();
   for (std::size_t j = 0; j < s.scenarios.size(); ++j) {
     const ScenarioScore& r = s.scenarios[j];
@@ -51,7 +54,7 @@ json evalLine(const config::CampaignFile& c, std::size_t index, const PhasePlan&
   }
   json line = {{"type", "eval"},
                {"index", index},
-               {"phase", phaseName(plan.phase)},
+               {"phase", phaseName(problem.phase())},
                {"iteration", iteration},
                {"x", x},
                {"parameters", params},
@@ -82,13 +85,6 @@ void writeHistory(const fs::path& dir, const std::vector<HistoryRow>& rows) {
     s << phaseName(r.phase) << ',' << r.iteration << ',' << r.evaluations << ',' << r.batch_best
       << ',' << r.best << '\n';
   writeText(dir / "history.csv", s.str());
-}
-
-std::vector<double> physical(const config::CampaignFile& c, const PhasePlan& plan,
-                             const tuners::Point& x) {
-  std::vector<double> v(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) v[k] = physicalValue(c.search[plan.params[k]], x[k]);
-  return v;
 }
 
 // ---- YAML writers ----------------------------------------------------------------------------
@@ -246,8 +242,10 @@ std::vector<PhasePlan> phasePlan(const config::CampaignFile& c) {
   }
   for (Phase ph : {Phase::Horizontal, Phase::Vertical}) {
     PhasePlan p{ph, {}};
+    const model::Plane plane =
+        ph == Phase::Horizontal ? model::Plane::Horizontal : model::Plane::Vertical;
     for (std::size_t i = 0; i < c.search.size(); ++i)
-      if (c.search[i].plane == phaseName(ph)) p.params.push_back(i);
+      if (c.search[i].plane == plane) p.params.push_back(i);
     if (!p.params.empty()) out.push_back(std::move(p));
   }
   return out;
@@ -273,148 +271,122 @@ std::string inputsHash(const config::CampaignFile& c) {
 }
 }  // namespace
 
-CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
-  const auto t_start = std::chrono::steady_clock::now();
-  const int threads = o.threads >= 0 ? o.threads : c.threads;
+namespace {
+
+/// The run's journal: opened fresh (header written) or for resume (header hash checked); while
+/// resuming, complete batches are replayed from it, and at the first batch that is not complete
+/// it is cut back to that batch's first line and appended to from there.
+class RunJournal {
+ public:
+  RunJournal(const fs::path& path, const json& header, bool resume) : path_(path) {
+    if (!resume) {
+      writer_ = std::make_unique<JournalWriter>(path_.string(), true);
+      writer_->write(header);
+      writer_->flush();
+      return;
+    }
+    if (!fs::exists(path_)) throw InputError(path_.string(), "", "no journal to resume");
+    old_ = readJournal(path_.string());
+    const std::string hash = header.value("hash", "");
+    if (old_.header.value("hash", "") != hash)
+      throw InputError(path_.string(), "hash",
+                       "the journal was written for different campaign inputs (the campaign, "
+                       "scenario, model, controller or design files changed; hash " +
+                           old_.header.value("hash", "?") + ", the campaign now has " + hash + ")");
+    replaying_ = true;
+  }
+
+  /// The costs of `batch` (phase, tuner iteration) if the journal holds it complete.
+  std::optional<std::vector<double>> replay(Phase phase, std::size_t it,
+                                            const std::vector<tuners::Point>& batch) {
+    if (!replaying_) return std::nullopt;
+    std::size_t n = 0;
+    while (cursor_ + n < old_.evals.size() && n < batch.size() &&
+           old_.evals[cursor_ + n].value("phase", "") == phaseName(phase) &&
+           old_.evals[cursor_ + n].value("iteration", std::size_t(-1)) == it)
+      ++n;
+    if (n != batch.size()) {
+      cut();
+      return std::nullopt;
+    }
+    std::vector<double> costs(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const json& e = old_.evals[cursor_ + k];
+      if (e.at("x").get<std::vector<double>>() != batch[k])
+        throw InputError(path_.string(), "line " + std::to_string(cursor_ + k + 2),
+                         "the journal's candidate differs from the tuner's (journal "
+                         "written by different code?)");
+      costs[k] = e.at("cost").get<double>();
+    }
+    cursor_ += n;
+    return costs;
+  }
+
+  void append(const json& line) { writer_->write(line); }
+  void flush() { writer_->flush(); }
+  /// End of the run: a journal still replaying drops what follows the last batch.
+  void finish() {
+    if (replaying_) cut();
+    writer_->flush();
+  }
+
+ private:
+  void cut() {
+    replaying_ = false;
+    fs::resize_file(path_, cursor_ < old_.offsets.size() ? old_.offsets[cursor_] : old_.end);
+    writer_ = std::make_unique<JournalWriter>(path_.string(), false);
+  }
+
+  fs::path path_;
+  JournalContents old_;
+  std::unique_ptr<JournalWriter> writer_;
+  bool replaying_ = false;
+  std::size_t cursor_ = 0;  // next journal record to replay
+};
+
+json journalHeader(const config::CampaignFile& c, const std::string& hash) {
+  return {{"type", "header"},
+          {"format", "tras-journal/1"},
+          {"campaign", c.name},
+          {"file", fs::path(c.file).filename().string()},
+          {"hash", hash},
+          {"tuner", c.tuner.name},
+          {"seed", c.seed},
+          {"budget", c.budget},
+          {"mode", c.mode == config::CampaignMode::Joint ? "joint" : "decoupled"}};
+}
+
+/// The run directory (created for a fresh run, with the campaign file's copy).
+fs::path openRunDir(const config::CampaignFile& c, const RunOptions& o) {
   if (o.resume && o.run_id.empty())
     throw InputError(c.file, "", "resume needs the run id of the run to continue");
   const fs::path dir =
       fs::path(o.results_root) / c.name / (o.run_id.empty() ? util::timestamp() : o.run_id);
-  const fs::path jpath = dir / "journal.jsonl";
-  const std::string hash = inputsHash(c);
-
-  JournalContents old;
-  if (o.resume) {
-    if (!fs::exists(jpath)) throw InputError(jpath.string(), "", "no journal to resume");
-    old = readJournal(jpath.string());
-    if (old.header.value("hash", "") != hash)
-      throw InputError(jpath.string(), "hash",
-                       "the journal was written for different campaign inputs (the campaign, "
-                       "scenario, model, controller or design files changed; hash " +
-                           old.header.value("hash", "?") + ", " + c.file + " has " + hash + ")");
-  } else {
-    if (fs::exists(jpath))
-      throw InputError(jpath.string(), "",
+  if (!o.resume) {
+    if (fs::exists(dir / "journal.jsonl"))
+      throw InputError((dir / "journal.jsonl").string(), "",
                        "a run with this id exists; resume it or choose another run id");
     fs::create_directories(dir);
     writeText(dir / fs::path(c.file).filename(), c.text);
   }
-  std::unique_ptr<JournalWriter> writer;
-  if (!o.resume) {
-    writer = std::make_unique<JournalWriter>(jpath.string(), true);
-    writer->write({{"type", "header"},
-                   {"format", "tras-journal/1"},
-                   {"campaign", c.name},
-                   {"file", fs::path(c.file).filename().string()},
-                   {"hash", hash},
-                   {"tuner", c.tuner.name},
-                   {"seed", c.seed},
-                   {"budget", c.budget},
-                   {"mode", c.mode == config::CampaignMode::Joint ? "joint" : "decoupled"}});
-    writer->flush();
-  }
+  return dir;
+}
 
-  const CampaignContext ctx = prepareContext(c);
-  CampaignResult res;
-  res.run_dir = dir.string();
-  std::vector<HistoryRow> history;
-  std::size_t cursor = 0;  // next journal record to replay
-  bool replaying = o.resume;
-  std::size_t index = 0;
-  config::ControllerFile current = c.base;
+json planeScores(const config::CampaignFile& c, const CandidateScore& s) {
+  json out = json::array();
+  for (std::size_t j = 0; j < s.scenarios.size(); ++j)
+    out.push_back({{"file", fs::path(c.scenarios[j].file).filename().string()},
+                   {"status", statusName(s.scenarios[j].status)},
+                   {"cost_both_planes", s.scenarios[j].cost},
+                   {"horizontal", planeJson(s.scenarios[j].horizontal)},
+                   {"vertical", planeJson(s.scenarios[j].vertical)}});
+  return out;
+}
 
-  auto stopReplay = [&] {
-    replaying = false;
-    const std::uintmax_t cut = cursor < old.offsets.size() ? old.offsets[cursor] : old.end;
-    fs::resize_file(jpath, cut);
-    writer = std::make_unique<JournalWriter>(jpath.string(), false);
-  };
-
-  for (const PhasePlan& plan : phasePlan(c)) {
-    const std::unique_ptr<tuners::Tuner> tuner =
-        tuners::makeTuner(c.tuner.name, searchBox(c, plan.params), settingsOf(c));
-    while (!tuner->done()) {
-      const std::vector<tuners::Point> batch = tuner->ask();
-      const std::size_t it = tuner->iteration();
-      std::vector<double> costs(batch.size());
-      bool replayed = false;
-      if (replaying) {
-        std::size_t n = 0;
-        while (cursor + n < old.evals.size() && n < batch.size() &&
-               old.evals[cursor + n].value("phase", "") == phaseName(plan.phase) &&
-               old.evals[cursor + n].value("iteration", std::size_t(-1)) == it)
-          ++n;
-        if (n == batch.size()) {
-          for (std::size_t k = 0; k < n; ++k) {
-            const json& e = old.evals[cursor + k];
-            if (e.at("x").get<std::vector<double>>() != batch[k])
-              throw InputError(jpath.string(), "line " + std::to_string(cursor + k + 2),
-                               "the journal's candidate differs from the tuner's (journal "
-                               "written by different code?)");
-            costs[k] = e.at("cost").get<double>();
-          }
-          cursor += n, index += n, res.replayed += n;
-          replayed = true;
-        } else {
-          stopReplay();
-        }
-      }
-      if (!replayed) {
-        std::vector<config::ControllerFile> cands;
-        std::vector<std::vector<double>> values;
-        for (const auto& x : batch) {
-          values.push_back(physical(c, plan, x));
-          cands.push_back(applyParameters(c, current, plan.params, values.back()));
-        }
-        const std::vector<CandidateScore> scores = evaluateBatch(cands, ctx, plan.phase, threads);
-        for (std::size_t k = 0; k < batch.size(); ++k) {
-          writer->write(evalLine(c, index++, plan, it, batch[k], values[k], scores[k]));
-          costs[k] = scores[k].cost;
-        }
-        writer->flush();
-        res.evaluations += batch.size();
-      }
-      tuner->tell(costs);
-      double bb = costs.empty() ? 0 : costs[0];
-      for (double v : costs) bb = std::min(bb, v);
-      history.push_back(
-          {plan.phase, tuner->iteration(), tuner->evaluations(), bb, tuner->best().cost});
-      if (o.after_batch) {
-        const BatchReport rep{plan.phase, tuner->iteration(), tuner->evaluations(),
-                              index,      tuner->best().cost, replayed};
-        if (!o.after_batch(rep)) {
-          writeHistory(dir, history);
-          res.tuned = current;
-          res.seconds =
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-          return res;
-        }
-      }
-    }
-    PhaseResult pr;
-    pr.phase = plan.phase;
-    for (std::size_t i : plan.params) pr.names.push_back(c.search[i].name);
-    const tuners::Best b = tuner->best();
-    pr.cost = b.cost;
-    pr.evaluations = tuner->evaluations();
-    pr.iterations = tuner->iteration();
-    if (b.found()) {
-      pr.x = b.x;
-      pr.values = physical(c, plan, b.x);
-      current = applyParameters(c, current, plan.params, pr.values);
-    }
-    res.phases.push_back(std::move(pr));
-  }
-  if (replaying) stopReplay();  // drop anything after the last batch (none in a sane journal)
-  writer->flush();
-  writeHistory(dir, history);
-
-  // Best files.
-  res.tuned = current;
-  res.tuned.name = c.base.name + "_" + c.name;
-  res.tuned.description = "tuned by campaign " + c.name + " from " + c.base.name;
-  if (res.tuned.kind == config::ControllerFile::Kind::Dilqrc)
-    res.tuned.dilqrc.design.name = "best_design";
+/// best_controller.yaml (+ best_design.yaml), best.json and best/<scenario>/ of a finished run.
+void writeBestFiles(const config::CampaignFile& c, const fs::path& dir, const std::string& hash,
+                    const CampaignResult& res, const ControllerSpec& tuned,
+                    const CampaignContext& ctx) {
   writeControllerFile(res.tuned, (dir / "best_controller.yaml").string());
   json best = {{"campaign", c.name},
                {"hash", hash},
@@ -438,41 +410,110 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
   best["phases"] = phases;
   best["parameters"] = all;
   // The tuned controller on every scenario, both planes.
-  const CandidateScore fin = scoreCandidate(res.tuned, ctx, Phase::Joint);
-  json fs_ = json::array();
-  for (std::size_t j = 0; j < fin.scenarios.size(); ++j)
-    fs_.push_back({{"file", fs::path(c.scenarios[j].file).filename().string()},
-                   {"status", statusName(fin.scenarios[j].status)},
-                   {"cost_both_planes", fin.scenarios[j].cost},
-                   {"horizontal", planeJson(fin.scenarios[j].horizontal)},
-                   {"vertical", planeJson(fin.scenarios[j].vertical)}});
-  best["tuned_on_scenarios"] = fs_;
+  best["tuned_on_scenarios"] = planeScores(c, scoreCandidate(tuned, ctx, Phase::Joint));
   writeText(dir / "best.json", best.dump(2) + "\n");
   // ... and its full simulation on each campaign scenario: best/<scenario stem>/.
-  {
-    config::ControllerFile bc = res.tuned;
-    bc.file = (dir / "best_controller.yaml").string();
-    if (bc.kind == config::ControllerFile::Kind::Dilqrc)
-      bc.dilqrc.design_file = (dir / "best_design.yaml").string();
-    std::string why;
-    const std::optional<AnyController> built = designCandidate(bc, &why);
-    if (!built) {  // every candidate of a phase failed its design: nothing to simulate
-      fs::create_directories(dir / "best");
-      writeText(dir / "best" / "NOT_SIMULATED.txt",
-                "The best candidate has no valid design: " + why + "\n");
-    }
-    for (const auto& s : c.scenarios) {
-      if (!built) break;
-      const AnyController& ctl = *built;
-      const auto t0 = std::chrono::steady_clock::now();
-      const Evaluation ev = evaluate(s.scenario, ctl, /*record_full=*/true);
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      writeClosedLoopRun(dir / "best" / fs::path(s.file).stem(), s.scenario, bc, ev, wall);
-    }
+  config::ControllerFile bc = res.tuned;
+  bc.file = (dir / "best_controller.yaml").string();
+  if (bc.kind == config::ControllerFile::Kind::Dilqrc)
+    bc.dilqrc.design_file = (dir / "best_design.yaml").string();
+  std::string why;
+  const std::optional<AnyController> built = designCandidate(tuned, &why);
+  if (!built) {  // every candidate of a phase failed its design: nothing to simulate
+    fs::create_directories(dir / "best");
+    writeText(dir / "best" / "NOT_SIMULATED.txt",
+              "The best candidate has no valid design: " + why + "\n");
+    return;
   }
+  for (const auto& s : c.scenarios) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Evaluation ev = evaluate(s.scenario, *built, /*record_full=*/true);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    writeClosedLoopRun(dir / "best" / fs::path(s.file).stem(), s.scenario, bc, ev, wall);
+  }
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const int threads = o.threads >= 0 ? o.threads : c.threads;
+  const auto ctx = std::make_shared<const CampaignContext>(prepareContext(c));  // refuses first
+  const fs::path dir = openRunDir(c, o);
+  const std::string hash = inputsHash(c);
+  RunJournal journal(dir / "journal.jsonl", journalHeader(c, hash), o.resume);
+
+  CampaignResult res;
+  res.run_dir = dir.string();
+  std::vector<HistoryRow> history;
+  std::size_t index = 0;
+  ControllerSpec current = controllerSpec(c.base);
+  for (const PhasePlan& plan : phasePlan(c)) {
+    const TuningProblem problem(c, ctx, plan.phase, plan.params, current);
+    const std::unique_ptr<tuners::Tuner> tuner =
+        tuners::makeTuner(c.tuner.name, problem.box(), settingsOf(c));
+    while (!tuner->done()) {
+      const std::vector<tuners::Point> batch = tuner->ask();
+      const std::size_t it = tuner->iteration();
+      std::optional<std::vector<double>> costs = journal.replay(plan.phase, it, batch);
+      const bool replayed = costs.has_value();
+      if (replayed) {
+        index += batch.size(), res.replayed += batch.size();
+      } else {
+        const std::vector<CandidateScore> scores = problem.batchCost(batch, threads);
+        costs.emplace(batch.size());
+        for (std::size_t k = 0; k < batch.size(); ++k) {
+          journal.append(
+              evalLine(c, index++, problem, it, batch[k], problem.physical(batch[k]), scores[k]));
+          (*costs)[k] = scores[k].cost;
+        }
+        journal.flush();
+        res.evaluations += batch.size();
+      }
+      tuner->tell(*costs);
+      double bb = costs->empty() ? 0 : (*costs)[0];
+      for (double v : *costs) bb = std::min(bb, v);
+      history.push_back(
+          {plan.phase, tuner->iteration(), tuner->evaluations(), bb, tuner->best().cost});
+      const BatchReport rep{plan.phase, tuner->iteration(), tuner->evaluations(),
+                            index,      tuner->best().cost, replayed};
+      if (o.after_batch && !o.after_batch(rep)) {
+        writeHistory(dir, history);
+        res.tuned = withSettings(c.base, current);
+        res.seconds = secondsSince(t_start);
+        return res;
+      }
+    }
+    PhaseResult pr;
+    pr.phase = plan.phase;
+    for (const auto& p : problem.parameters()) pr.names.push_back(p.name);
+    const tuners::Best b = tuner->best();
+    pr.cost = b.cost;
+    pr.evaluations = tuner->evaluations();
+    pr.iterations = tuner->iteration();
+    if (b.found()) {
+      pr.x = b.x;
+      pr.values = problem.physical(b.x);
+      current = problem.candidate(pr.values);
+    }
+    res.phases.push_back(std::move(pr));
+  }
+  journal.finish();
+  writeHistory(dir, history);
+
+  res.tuned = withSettings(c.base, current);
+  res.tuned.name = c.base.name + "_" + c.name;
+  res.tuned.description = "tuned by campaign " + c.name + " from " + c.base.name;
+  if (res.tuned.kind == config::ControllerFile::Kind::Dilqrc)
+    res.tuned.dilqrc.design.name = "best_design";
+  writeBestFiles(c, dir, hash, res, current, *ctx);
   res.completed = true;
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  res.seconds = secondsSince(t_start);
   return res;
 }
 

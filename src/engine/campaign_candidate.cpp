@@ -9,8 +9,6 @@
 namespace tras::engine {
 namespace {
 
-using config::ControllerFile;
-
 double planeCost(const metrics::PlaneMetrics& m, const config::Objective& o) {
   const double invalid = 2.0 * o.failure_penalty;
   if (!m.valid) return invalid;
@@ -30,13 +28,6 @@ int planesScored(Phase p) {
 
 PlaneSummary summary(const metrics::PlaneMetrics& m) {
   return {m.settling_time, m.overshoot, m.iae};
-}
-
-runtime::PidTerm& pidOf(runtime::CcpidcGains& g, const std::string& plane_head) {
-  if (plane_head == "h_to_uh") return g.h_to_uh;
-  if (plane_head == "v_to_uv") return g.v_to_uv;
-  if (plane_head == "h_to_uv") return g.h_to_uv;
-  return g.v_to_uh;
 }
 
 }  // namespace
@@ -83,71 +74,26 @@ tuners::Box searchBox(const config::CampaignFile& c, const std::vector<std::size
   return tuners::Box(lo, hi, names);
 }
 
-ControllerFile applyParameters(const config::CampaignFile& c, const ControllerFile& base,
-                               const std::vector<std::size_t>& params,
-                               std::span<const double> values) {
-  ControllerFile out = base;
-  // Pass 0: direct settings; pass 1: log10_Q11_over_R; pass 2: qi_over_Q11.
-  for (int pass = 0; pass < 3; ++pass) {
-    for (std::size_t k = 0; k < params.size(); ++k) {
-      const config::SearchParameter& p = c.search[params[k]];
-      const double v = values[k];
-      const int want = p.field == "log10_Q11_over_R" ? 1 : p.field == "qi_over_Q11" ? 2 : 0;
-      if (want != pass) continue;
-      if (out.kind == ControllerFile::Kind::Ccpidc) {
-        runtime::PidTerm& t = pidOf(out.ccpidc, p.name.substr(0, p.name.find('.')));
-        if (p.field == "kp")
-          t.kp = v;
-        else if (p.field == "ki")
-          t.ki = v;
-        else if (p.field == "kd")
-          t.kd = v;
-        else
-          t.tf = v;
-        continue;
-      }
-      const bool h = p.plane == "horizontal";
-      control::PlaneDesignSpec& s = out.dilqrc.design.planes[h ? 0 : 1].spec;
-      if (p.field == "Q11")
-        s.Q(0, 0) = v;
-      else if (p.field == "Q22")
-        s.Q(1, 1) = v;
-      else if (p.field == "Q33")
-        s.Q(2, 2) = v;
-      else if (p.field == "R")
-        s.R = v;
-      else if (p.field == "q_i")
-        s.integral = control::IntegralWeight::Explicit, s.q_i = v;
-      else if (p.field == "observer_factor")
-        s.observer.kind = control::ObserverSpec::Kind::Factor, s.observer.factor = v;
-      else if (p.field == "Kb")
-        (h ? out.dilqrc.Kb_h : out.dilqrc.Kb_v) = v;
-      else if (p.field == "log10_Q11_over_R")
-        s.Q(0, 0) = std::pow(10.0, v) * s.R;
-      else if (p.field == "qi_over_Q11")
-        s.integral = control::IntegralWeight::Explicit, s.q_i = v * s.Q(0, 0);
-    }
-  }
-  return out;
-}
-
 CampaignContext prepareContext(const config::CampaignFile& c) {
   CampaignContext ctx;
   ctx.objective = c.objective;
   for (const auto& s : c.scenarios) {
+    checkSampleTime(s.scenario, c.base.Ts, c.controller_file);
     ctx.scenarios.push_back(prepare(s.scenario, /*record_full=*/false));
     ctx.weights.push_back(s.weight);
   }
   return ctx;
 }
 
-std::optional<AnyController> designCandidate(const ControllerFile& c, std::string* failure) {
+std::optional<AnyController> designCandidate(const ControllerSpec& c, std::string* failure) {
   try {
-    if (c.kind == ControllerFile::Kind::Ccpidc && !c.ccpidc.valid()) {
+    if (c.kind == ControllerSpec::Kind::Ccpidc && !c.ccpidc.valid()) {
       if (failure) *failure = "invalid CCPIDC gains (non-finite, tf < 0 or Ts*Kb >= 2)";
       return std::nullopt;
     }
     return buildController(c).controller;
+  } catch (const BuildError& e) {
+    if (failure) *failure = e.key() + ": " + e.what();
   } catch (const std::exception& e) {
     if (failure) *failure = e.what();
   } catch (...) {
@@ -218,7 +164,7 @@ CandidateScore combine(std::vector<ScenarioScore> scenarios, const CampaignConte
   return c;
 }
 
-CandidateScore scoreCandidate(const ControllerFile& candidate, const CampaignContext& ctx,
+CandidateScore scoreCandidate(const ControllerSpec& candidate, const CampaignContext& ctx,
                               Phase phase) {
   std::string failure;
   const std::optional<AnyController> ctrl = designCandidate(candidate, &failure);

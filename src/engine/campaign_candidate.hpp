@@ -1,6 +1,7 @@
 #pragma once
-// One campaign candidate: a parameter vector applied to a copy of the base controller file,
-// designed, run on every prepared scenario and scored by the campaign's objective.
+// One campaign candidate: a parameter vector applied to a copy of the base controller spec
+// (engine::applyParameters), designed, run on every prepared scenario and scored by the campaign's
+// objective.
 //
 // COORDINATES. Tuners search a box in "tuner coordinates": a linear parameter as is, a log
 // parameter as log10 of its value (box [log10 lower, log10 upper]; value = 10^x). Journals
@@ -39,20 +40,14 @@ double tunerCoordinate(const config::SearchParameter& p, double value);
 /// The tuner's box over the given parameters (indices into c.search), in tuner coordinates.
 tuners::Box searchBox(const config::CampaignFile& c, const std::vector<std::size_t>& params);
 
-/// A copy of `base` with the physical `values` (one per index in `params`) applied. Direct
-/// settings first (Q11..Kb, q_i), then log10_Q11_over_R (Q11 = 10^v·R), then qi_over_Q11
-/// (explicit q_i = v·Q11).
-config::ControllerFile applyParameters(const config::CampaignFile& c,
-                                       const config::ControllerFile& base,
-                                       const std::vector<std::size_t>& params,
-                                       std::span<const double> values);
-
 /// What the campaign evaluates against, prepared once.
 struct CampaignContext {
   std::vector<PreparedScenario> scenarios;  ///< point into the CampaignFile's scenarios
   std::vector<double> weights;
   config::Objective objective;
 };
+/// Prepares the campaign's scenarios; a scenario whose sample time differs from the base
+/// controller's is an InputError (checkSampleTime).
 CampaignContext prepareContext(const config::CampaignFile& c);
 
 struct PlaneSummary {
@@ -72,7 +67,7 @@ struct CandidateScore {
 };
 
 /// Design stage: the controller, or nullopt with the reason in `failure`.
-std::optional<AnyController> designCandidate(const config::ControllerFile& c, std::string* failure);
+std::optional<AnyController> designCandidate(const ControllerSpec& c, std::string* failure);
 /// Run stage on one scenario.
 ScenarioScore scoreScenario(const PreparedScenario& s, const AnyController& controller,
                             const config::Objective& o, Phase phase);
@@ -83,7 +78,7 @@ ScenarioScore designFailureScore(const config::Objective& o, Phase phase,
 CandidateScore combine(std::vector<ScenarioScore> scenarios, const CampaignContext& ctx);
 
 /// Serial design + runs + combine.
-CandidateScore scoreCandidate(const config::ControllerFile& candidate, const CampaignContext& ctx,
+CandidateScore scoreCandidate(const ControllerSpec& candidate, const CampaignContext& ctx,
                               Phase phase);
 
 }  // namespace tras::engine

@@ -1,61 +1,112 @@
 #include "engine/controller.hpp"
 
-#include "engine/gains.hpp"
+#include "control/design_error.hpp"
 #include "util/error.hpp"
 
 namespace tras::engine {
 namespace {
 
-PlaneTrim trimOf(const config::PlaneDesignEntry& e) {
-  PlaneTrim t;
-  if (e.x0.size() == 3) t.x0 = e.x0;
-  t.u0 = e.u0;
-  t.y0 = e.y0;
-  return t;
+template <int NX, int NU, int NY>
+runtime::DilqrcBlock toBlock(const std::string& name, const runtime::DilqrcGains<NX, NU, NY>& g) {
+  runtime::DilqrcBlock b;
+  b.name = name;
+  b.nx = NX, b.nu = NU, b.ny = NY;
+  for (const auto& row : g.K) b.K.insert(b.K.end(), row.begin(), row.end());
+  for (const auto& row : g.Ke) b.Ke.insert(b.Ke.end(), row.begin(), row.end());
+  for (const auto& row : g.F) b.F.insert(b.F.end(), row.begin(), row.end());
+  for (const auto& row : g.Gu) b.Gu.insert(b.Gu.end(), row.begin(), row.end());
+  for (const auto& row : g.Gy) b.Gy.insert(b.Gy.end(), row.begin(), row.end());
+  b.u0.assign(g.u0.begin(), g.u0.end());
+  b.y0.assign(g.y0.begin(), g.y0.end());
+  b.x0.assign(g.x0.begin(), g.x0.end());
+  b.u_min.assign(g.u_min.begin(), g.u_min.end());
+  b.u_max.assign(g.u_max.begin(), g.u_max.end());
+  b.tracked.assign(g.tracked.begin(), g.tracked.end());
+  b.Kb = g.Kb;
+  b.Ts = g.Ts;
+  return b;
+}
+
+/// The gains of one plane, and its block when asked for.
+template <int NY>
+runtime::DilqrcGains<3, 1, NY> planeGains(const control::PlaneDesign& d, const PlaneSpec& p,
+                                          double Ts, BuiltController& out, bool with_blocks) {
+  runtime::DilqrcGains<3, 1, NY> g = runtimeGains<NY>(d, p.trim, p.runtime, Ts);
+  if (with_blocks) out.blocks.push_back(toBlock(p.key, g));
+  return g;
+}
+
+void buildCoupled(const ControllerSpec& s, BuiltController& out, bool with_blocks) {
+  try {
+    out.coupled = control::designCoupled(s.coupled->design);
+  } catch (const control::DesignError& e) {
+    throw BuildError("coupled", std::string("design failed: ") + e.what());
+  }
+  const control::CoupledDesign& d = *out.coupled;
+  const CoupledSpec& c = *s.coupled;
+  if (d.spec.C.rows() == 2) {
+    const auto g = runtimeGainsCoupled<2>(d, c.trim, c.runtime, s.Ts);
+    if (with_blocks) out.blocks.push_back(toBlock("coupled", g));
+    out.controller = sim::CoupledDilqrc<2>(g);
+  } else if (d.spec.C.rows() == 4) {
+    const auto g = runtimeGainsCoupled<4>(d, c.trim, c.runtime, s.Ts);
+    if (with_blocks) out.blocks.push_back(toBlock("coupled", g));
+    out.controller = sim::CoupledDilqrc<4>(g);
+  } else {
+    throw BuildError("design", "expected 2 or 4 measured outputs for a coupled design");
+  }
+}
+
+void buildDecoupled(const ControllerSpec& s, BuiltController& out, bool with_blocks) {
+  if (s.planes.size() != 2)
+    throw BuildError("design", "expected a horizontal and a vertical plane");
+  for (const PlaneSpec& p : s.planes) {
+    try {
+      out.designs.push_back(control::designPlane(p.design));
+    } catch (const control::DesignError& e) {
+      throw BuildError(p.key, std::string("design failed: ") + e.what());
+    }
+  }
+  const auto& d = out.designs;
+  const int nyh = static_cast<int>(d[0].spec.C.rows()), nyv = static_cast<int>(d[1].spec.C.rows());
+  if ((nyh != 1 && nyh != 2) || (nyv != 1 && nyv != 2))
+    throw BuildError("design", "expected 1 or 2 measured outputs per plane");
+  const PlaneSpec &h = s.planes[0], &v = s.planes[1];
+  // Horizontal first, then vertical (the order of the blocks).
+  const auto both = [&]<int NYH, int NYV>() {
+    const auto gh = planeGains<NYH>(d[0], h, s.Ts, out, with_blocks);
+    const auto gv = planeGains<NYV>(d[1], v, s.Ts, out, with_blocks);
+    out.controller = sim::DecoupledDilqrc<NYH, NYV>(gh, gv);
+  };
+  if (nyh == 1 && nyv == 1)
+    both.template operator()<1, 1>();
+  else if (nyh == 1)
+    both.template operator()<1, 2>();
+  else if (nyv == 1)
+    both.template operator()<2, 1>();
+  else
+    both.template operator()<2, 2>();
 }
 
 }  // namespace
 
-BuiltController buildController(const config::ControllerFile& c) {
-  if (c.kind == config::ControllerFile::Kind::Ccpidc)
-    return {sim::CcpidcController(c.ccpidc), {}, std::nullopt};
-  const config::DilqrcSettings& s = c.dilqrc;
-  if (s.design.coupled) {
-    const config::CoupledDesignEntry& e = *s.design.coupled;
-    control::CoupledDesign d = config::designCoupled(s.design);
-    const CoupledTrim trim{e.x0, e.u0, e.y0};
-    const CoupledRuntime rt{s.Kb_h, {s.u_min[0], s.u_min[1]}, {s.u_max[0], s.u_max[1]}};
-    AnyController ctrl = sim::CcpidcController(runtime::CcpidcGains{});
-    if (d.spec.C.rows() == 2)
-      ctrl = sim::CoupledDilqrc<2>(runtimeGainsCoupled<2>(d, trim, rt, c.Ts));
-    else if (d.spec.C.rows() == 4)
-      ctrl = sim::CoupledDilqrc<4>(runtimeGainsCoupled<4>(d, trim, rt, c.Ts));
-    else
-      throw InputError(c.file, "design", "expected 2 or 4 measured outputs for a coupled design");
-    return {std::move(ctrl), {}, std::move(d)};
-  }
-  std::vector<control::PlaneDesign> d = config::designAll(s.design);
-  const config::PlaneDesignEntry& eh = s.design.planes[0];
-  const config::PlaneDesignEntry& ev = s.design.planes[1];
-  const PlaneRuntime rh{s.Kb_h, s.u_min[0], s.u_max[0]};
-  const PlaneRuntime rv{s.Kb_v, s.u_min[1], s.u_max[1]};
-  const int nyh = static_cast<int>(d[0].spec.C.rows()), nyv = static_cast<int>(d[1].spec.C.rows());
-  auto gh1 = [&] { return runtimeGains<1>(d[0], trimOf(eh), rh, c.Ts); };
-  auto gh2 = [&] { return runtimeGains<2>(d[0], trimOf(eh), rh, c.Ts); };
-  auto gv1 = [&] { return runtimeGains<1>(d[1], trimOf(ev), rv, c.Ts); };
-  auto gv2 = [&] { return runtimeGains<2>(d[1], trimOf(ev), rv, c.Ts); };
-  AnyController ctrl = sim::CcpidcController(runtime::CcpidcGains{});
-  if (nyh == 1 && nyv == 1)
-    ctrl = sim::DecoupledDilqrc<1, 1>(gh1(), gv1());
-  else if (nyh == 1 && nyv == 2)
-    ctrl = sim::DecoupledDilqrc<1, 2>(gh1(), gv2());
-  else if (nyh == 2 && nyv == 1)
-    ctrl = sim::DecoupledDilqrc<2, 1>(gh2(), gv1());
-  else if (nyh == 2 && nyv == 2)
-    ctrl = sim::DecoupledDilqrc<2, 2>(gh2(), gv2());
+BuiltController buildController(const ControllerSpec& s, bool with_blocks) {
+  BuiltController out{sim::CcpidcController(s.ccpidc), {}, std::nullopt, {}};
+  if (s.kind == ControllerSpec::Kind::Ccpidc) return out;
+  if (s.coupled)
+    buildCoupled(s, out, with_blocks);
   else
-    throw InputError(c.file, "design", "expected 1 or 2 measured outputs per plane");
-  return {std::move(ctrl), std::move(d), std::nullopt};
+    buildDecoupled(s, out, with_blocks);
+  return out;
+}
+
+BuiltController buildController(const config::ControllerFile& c, bool with_blocks) {
+  try {
+    return buildController(controllerSpec(c), with_blocks);
+  } catch (const BuildError& e) {
+    if (e.key() == "design") throw InputError(c.file, "design", e.what());
+    throw InputError(c.dilqrc.design.file, e.key(), e.what());
+  }
 }
 
 }  // namespace tras::engine

@@ -1,5 +1,8 @@
 #include "engine/evaluate.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "util/error.hpp"
@@ -12,6 +15,55 @@ metrics::Options metricOptions(const config::Scenario& s) {
   o.settling = s.closed.settling_measured_final ? metrics::Settling::MeasuredFinal
                                                 : metrics::Settling::Reference;
   return o;
+}
+
+sim::ClosedLoopInputs closedLoopInputs(const config::Scenario& s) {
+  const int n = s.steps() + 1;
+  sim::ClosedLoopInputs in;
+  in.r_h = sim::sample(s.closed.r_h, s.Ts, n);
+  in.r_v = sim::sample(s.closed.r_v, s.Ts, n);
+  in.d_in.assign(n, {0, 0});
+  in.d_out.assign(n, {0, 0});
+  for (const config::Disturbance& d : s.closed.disturbances) {
+    auto& target = d.kind == config::Disturbance::Kind::Input ? in.d_in : in.d_out;
+    const int j = d.plane == model::Plane::Horizontal ? 0 : 1;
+    for (int k = 0; k < n; ++k) {
+      const double t = k * s.Ts;
+      const bool on = t >= d.time - 1e-12 && (d.width <= 0 || t < d.time + d.width - 1e-12);
+      if (on) target[k][j] += d.amplitude;
+    }
+  }
+  const auto nh = sim::sampleNoise(s.closed.noise_h, s.Ts, n);
+  const auto nv = sim::sampleNoise(s.closed.noise_v, s.Ts, n);
+  in.noise.resize(n);
+  for (int k = 0; k < n; ++k) in.noise[k] = {nh[k], nv[k]};
+  return in;
+}
+
+sim::ClosedLoopOptions closedLoopOptions(const config::Scenario& s) {
+  sim::ClosedLoopOptions o;
+  o.Ts = s.Ts;
+  o.delay_samples = s.closed.delay_samples;
+  o.angle_quantum = s.closed.encoder_counts_per_turn > 0
+                        ? 2.0 * 3.14159265358979323846 / s.closed.encoder_counts_per_turn
+                        : 0.0;
+  o.rpm_quantum = s.closed.rpm_step;
+  o.u_min = s.closed.u_min;
+  o.u_max = s.closed.u_max;
+  o.fail_at_end_stop = s.closed.fail_at_end_stop;
+  o.max_rotor_rpm = s.closed.max_rotor_rpm;
+  return o;
+}
+
+void checkSampleTime(const config::Scenario& s, double controller_Ts,
+                     const std::string& controller_file) {
+  if (std::abs(controller_Ts - s.Ts) <= 1e-12 * std::max(1.0, std::abs(s.Ts))) return;
+  char b[64];
+  std::snprintf(b, sizeof b, "%.17g s, got %.17g s", s.Ts, controller_Ts);
+  throw InputError(controller_file, "Ts",
+                   "expected the sample time of scenario " + s.file + ", " + b +
+                       " (the controller runs at its own Ts: a scenario and a controller must "
+                       "agree)");
 }
 
 namespace {
@@ -32,8 +84,8 @@ PreparedScenario prepare(const config::Scenario& s, bool record_full) {
   if (s.open_loop) throw InputError(s.file, "reference", "expected a closed-loop scenario");
   PreparedScenario p;
   p.scenario = &s;
-  p.inputs = config::closedLoopInputs(s);
-  p.options = config::closedLoopOptions(s);
+  p.inputs = closedLoopInputs(s);
+  p.options = closedLoopOptions(s);
   p.options.record_full = record_full;
   p.metric_options = metricOptions(s);
   return p;

@@ -45,6 +45,16 @@ void evaluate(const PreparedScenario& p, const AnyController& controller, Evalua
 Evaluation evaluate(const config::Scenario& s, const AnyController& controller,
                     bool record_full = true);
 
+/// The sampled references, disturbances and noise of a closed-loop scenario (N + 1 samples).
+sim::ClosedLoopInputs closedLoopInputs(const config::Scenario& s);
+/// Run options (Ts, delay, quantisation, limits) of a closed-loop scenario.
+sim::ClosedLoopOptions closedLoopOptions(const config::Scenario& s);
+
+/// Where a scenario meets a controller: their sample times must agree (relative 1e-12), else an
+/// InputError at the controller file's key Ts naming both.
+void checkSampleTime(const config::Scenario& s, double controller_Ts,
+                     const std::string& controller_file);
+
 /// Metric options of a scenario (settling band and convention).
 metrics::Options metricOptions(const config::Scenario& s);
 

@@ -12,11 +12,8 @@
 
 #include "config/design_file.hpp"
 #include "config/scenario.hpp"
-#include "control/analysis.hpp"
-#include "control/c2d.hpp"
-#include "engine/gains.hpp"
-#include "model/linear.hpp"
-#include "model/trim.hpp"
+#include "engine/controller.hpp"
+#include "engine/loop_analysis.hpp"
 #include "runtime/sha256.hpp"
 #include "util/error.hpp"
 
@@ -43,38 +40,6 @@ std::string nowUtc() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
-}
-
-template <int NX, int NU, int NY>
-runtime::DilqrcBlock toBlock(const std::string& name, const runtime::DilqrcGains<NX, NU, NY>& g) {
-  runtime::DilqrcBlock b;
-  b.name = name;
-  b.nx = NX, b.nu = NU, b.ny = NY;
-  for (const auto& row : g.K) b.K.insert(b.K.end(), row.begin(), row.end());
-  for (const auto& row : g.Ke) b.Ke.insert(b.Ke.end(), row.begin(), row.end());
-  for (const auto& row : g.F) b.F.insert(b.F.end(), row.begin(), row.end());
-  for (const auto& row : g.Gu) b.Gu.insert(b.Gu.end(), row.begin(), row.end());
-  for (const auto& row : g.Gy) b.Gy.insert(b.Gy.end(), row.begin(), row.end());
-  b.u0.assign(g.u0.begin(), g.u0.end());
-  b.y0.assign(g.y0.begin(), g.y0.end());
-  b.x0.assign(g.x0.begin(), g.x0.end());
-  b.u_min.assign(g.u_min.begin(), g.u_min.end());
-  b.u_max.assign(g.u_max.begin(), g.u_max.end());
-  b.tracked.assign(g.tracked.begin(), g.tracked.end());
-  b.Kb = g.Kb;
-  b.Ts = g.Ts;
-  return b;
-}
-
-std::vector<std::complex<double>> eigs(const Eigen::MatrixXd& A) {
-  const Eigen::VectorXcd e = A.eigenvalues();
-  return {e.data(), e.data() + e.size()};
-}
-
-double spectralRadius(const std::vector<std::complex<double>>& z) {
-  double r = 0;
-  for (const auto& v : z) r = std::max(r, std::abs(v));
-  return r;
 }
 
 void checkSafety(GainSet& s) {
@@ -107,32 +72,15 @@ void checkSafety(GainSet& s) {
   s.safety_passed = s.violations.empty();
 }
 
-/// The CCPIDC on the model's hover linearisation, sampled: plant ZOH at Ts, controller as
-/// runtime::Ccpidc executes it unsaturated with r = 0. State [x (6); I (2); D (4); x_prev (2)].
+/// The CCPIDC on the model file's hover linearisation (engine::analyzeCcpidc).
 LoopAnalysis ccpidcAnalysis(const runtime::CcpidcGains& g, const std::string& model_file) {
   const config::LoadedModel lm = config::loadModelFile(model_file);
-  Eigen::MatrixXd A, B, C;
-  std::visit(
-      [&](const auto& m) {
-        model::TrimPoint t;
-        try {
-          t = model::trim(m, 0.0, 0.0);
-        } catch (const ModelError& e) {
-          throw InputError(model_file, "",
-                           std::string("no hover trim for the CCPIDC check: ") + e.what());
-        }
-        const model::Linearization L = model::linearize(m, t.x, t.u);
-        A = L.A, B = L.B, C = L.C.topRows(2);
-      },
-      lm.model);
-  const control::DiscreteStateSpace d =
-      control::c2d(A, B, C, Eigen::MatrixXd::Zero(2, 2), g.Ts, control::Method::Zoh);
-  const Eigen::MatrixXd M = ccpidcClosedLoop(g, d.A, d.B, C);
-  LoopAnalysis a;
-  a.name = "ccpidc";
-  a.eig_sampled = eigs(M);
-  a.spectral_radius = spectralRadius(a.eig_sampled);
-  return a;
+  try {
+    return engine::analyzeCcpidc(g, lm.model);
+  } catch (const ModelError& e) {
+    throw InputError(model_file, "",
+                     std::string("no hover trim for the CCPIDC check: ") + e.what());
+  }
 }
 
 /// Model files a design file refers to (`plant: {model: FILE}` per plane or coupled).
@@ -197,36 +145,6 @@ std::vector<std::string> campaignScenarios(const fs::path& dir) {
 
 }  // namespace
 
-Eigen::MatrixXd ccpidcClosedLoop(const runtime::CcpidcGains& g, const Eigen::MatrixXd& Ad,
-                                 const Eigen::MatrixXd& Bd, const Eigen::MatrixXd& C) {
-  const runtime::PidTerm* terms[4] = {&g.h_to_uh, &g.v_to_uv, &g.h_to_uv, &g.v_to_uh};
-  constexpr int in[4] = {0, 1, 0, 1}, to[4] = {0, 1, 1, 0};
-  const int nx = static_cast<int>(Ad.rows());
-  const int n = nx + 8;
-  Eigen::MatrixXd M(n, n);
-  for (int col = 0; col < n; ++col) {
-    const Eigen::VectorXd z = Eigen::VectorXd::Unit(n, col);
-    const Eigen::VectorXd x = z.head(nx);
-    const Eigen::Vector2d y = C * x;
-    const Eigen::Vector2d e = -y, xd = -y;  // r = 0: error and -measurement coincide
-    Eigen::Vector2d u = z.segment(nx, 2), integrand = Eigen::Vector2d::Zero();
-    Eigen::VectorXd next(n);
-    for (int p = 0; p < 4; ++p) {
-      const runtime::PidTerm& t = *terms[p];
-      const double dn =
-          (t.tf * z[nx + 2 + p] + t.kd * (xd[in[p]] - z[nx + 6 + in[p]])) / (t.tf + g.Ts);
-      next[nx + 2 + p] = dn;
-      u[to[p]] += t.kp * e[in[p]] + dn;
-      integrand[to[p]] += t.ki * e[in[p]];
-    }
-    next.head(nx) = Ad * x + Bd * u;
-    next.segment(nx, 2) = z.segment(nx, 2) + g.Ts * integrand;
-    next.segment(nx + 6, 2) = xd;
-    M.col(col) = next;
-  }
-  return M;
-}
-
 GainSet fromControllerFile(const config::ControllerFile& c, const ExportOptions& o) {
   GainSet s;
   s.thresholds = o.thresholds;
@@ -253,56 +171,14 @@ GainSet fromControllerFile(const config::ControllerFile& c, const ExportOptions&
     s.provenance.files.push_back(hashed("design", d.design_file));
     for (const std::string& m : modelFiles(d.design_file))
       if (fs::exists(m)) s.provenance.files.push_back(hashed("model", m));
-    if (d.design.coupled) {
-      g.structure = "coupled";
-      const config::CoupledDesignEntry& e = *d.design.coupled;
-      const control::CoupledDesign cd = config::designCoupled(d.design);
-      const engine::CoupledTrim trim{e.x0, e.u0, e.y0};
-      const engine::CoupledRuntime rt{d.Kb_h, {d.u_min[0], d.u_min[1]}, {d.u_max[0], d.u_max[1]}};
-      if (cd.spec.C.rows() == 2)
-        g.blocks.push_back(toBlock("coupled", engine::runtimeGainsCoupled<2>(cd, trim, rt, c.Ts)));
-      else
-        g.blocks.push_back(toBlock("coupled", engine::runtimeGainsCoupled<4>(cd, trim, rt, c.Ts)));
+    // The engine's own builder: the blocks are the gains the engine simulates.
+    const engine::BuiltController built = engine::buildController(c, /*with_blocks=*/true);
+    g.structure = d.design.coupled ? "coupled" : "decoupled";
+    g.blocks = built.blocks;
+    s.analysis = engine::analyzeLoops(built);
+    if (d.design.coupled) s.provenance.plant_sources.push_back(d.design.coupled->plant_source);
+    for (const config::PlaneDesignEntry& e : d.design.planes)
       s.provenance.plant_sources.push_back(e.plant_source);
-      LoopAnalysis a;
-      a.name = "coupled";
-      a.eig_continuous = eigs(cd.closed_loop.A);
-      a.eig_sampled = eigs(cd.sampled.A);
-      a.spectral_radius = spectralRadius(a.eig_sampled);
-      s.analysis.push_back(a);
-    } else {
-      g.structure = "decoupled";
-      const std::vector<control::PlaneDesign> designs = config::designAll(d.design);
-      for (std::size_t p = 0; p < 2; ++p) {
-        const config::PlaneDesignEntry& e = d.design.planes[p];
-        const control::PlaneDesign& pd = designs[p];
-        engine::PlaneTrim trim;
-        if (e.x0.size() == 3) trim.x0 = e.x0;
-        trim.u0 = e.u0;
-        trim.y0 = e.y0;
-        const engine::PlaneRuntime rt{p == 0 ? d.Kb_h : d.Kb_v, d.u_min[p], d.u_max[p]};
-        const std::string name = p == 0 ? "horizontal" : "vertical";
-        if (pd.spec.C.rows() == 1)
-          g.blocks.push_back(toBlock(name, engine::runtimeGains<1>(pd, trim, rt, c.Ts)));
-        else
-          g.blocks.push_back(toBlock(name, engine::runtimeGains<2>(pd, trim, rt, c.Ts)));
-        s.provenance.plant_sources.push_back(e.plant_source);
-        const control::PlaneAnalysis pa = control::analyzePlane(pd);
-        LoopAnalysis a;
-        a.name = name;
-        a.eig_continuous = eigs(pd.closed_loop.A);
-        a.eig_sampled = eigs(pd.sampled.A);
-        a.spectral_radius = spectralRadius(a.eig_sampled);
-        a.has_margins = true;
-        a.gain_margin_db = pa.margins_sampled.gain_margin_db;
-        a.gm_frequency = pa.margins_sampled.gm_frequency;
-        a.phase_margin_deg = pa.margins_sampled.phase_margin_deg;
-        a.pm_frequency = pa.margins_sampled.pm_frequency;
-        a.gain_margin_db_continuous = pa.margins.gain_margin_db;
-        a.phase_margin_deg_continuous = pa.margins.phase_margin_deg;
-        s.analysis.push_back(a);
-      }
-    }
   }
   checkSafety(s);
   g.forced = !s.safety_passed && o.force;

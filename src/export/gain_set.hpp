@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "config/controller_file.hpp"
+#include "engine/loop_analysis.hpp"
 #include "runtime/gain_file.hpp"
 
 namespace tras::exporter {
@@ -21,16 +22,8 @@ struct SafetyThresholds {
   double max_spectral_radius = 1.0;    ///< sampled closed loop: max |z| must be below this
 };
 
-/// Linear analysis of one loop (a plane, or the coupled loop) at export time.
-struct LoopAnalysis {
-  std::string name;
-  std::vector<std::complex<double>> eig_continuous;  ///< Eq. 28 closed loop (s-plane)
-  std::vector<std::complex<double>> eig_sampled;     ///< the sampled loop (z-plane)
-  double spectral_radius = 0;
-  bool has_margins = false;  ///< false for the coupled (MIMO) loop
-  double gain_margin_db = 0, gm_frequency = 0, phase_margin_deg = 0, pm_frequency = 0;  ///< sampled
-  double gain_margin_db_continuous = 0, phase_margin_deg_continuous = 0;
-};
+/// Linear analysis of one loop at export time (the engine's, on the design model).
+using LoopAnalysis = engine::LoopAnalysis;
 
 /// A file the gains came from, with its SHA-256.
 struct SourceFile {
@@ -65,11 +58,7 @@ struct ExportOptions {
   std::string ccpidc_model;
 };
 
-/// The sampled CCPIDC loop as runtime::Ccpidc executes it unsaturated, with r = 0, on the
-/// discrete plant (Ad, Bd, C the two angle rows): z[k+1] = M z[k], z = [x; I (2); D (4, in the
-/// order h_to_uh, v_to_uv, h_to_uv, v_to_uh); x_prev (2)] (deviations from the trim).
-Eigen::MatrixXd ccpidcClosedLoop(const runtime::CcpidcGains& g, const Eigen::MatrixXd& Ad,
-                                 const Eigen::MatrixXd& Bd, const Eigen::MatrixXd& C);
+using engine::ccpidcClosedLoop;
 
 /// Gains, analysis and safety verdict of a controller file (the engine's own design and
 /// discretisation). Violations without `force` are an InputError listing them.

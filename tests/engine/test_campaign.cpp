@@ -118,6 +118,14 @@ void expectInputError(F f, const std::string& key_part, const std::string& what_
   }
 }
 
+/// The base controller of `c` with the values of its search parameters `idx` applied.
+engine::ControllerSpec candidate(const config::CampaignFile& c, const std::vector<std::size_t>& idx,
+                                 const std::vector<double>& values) {
+  std::vector<config::SearchParameter> ps;
+  for (std::size_t i : idx) ps.push_back(c.search[i]);
+  return engine::applyParameters(engine::controllerSpec(c.base), ps, values);
+}
+
 }  // namespace
 
 TEST(Campaign, LoadsAndPlansDecoupledPhases) {
@@ -147,7 +155,7 @@ TEST(Campaign, IdenticalForOneTwoFourThreads) {
   // The serial scorer agrees with the batch evaluator.
   const auto ctx = engine::prepareContext(c);
   const auto plan = engine::phasePlan(c);
-  const auto cand = engine::applyParameters(c, c.base, plan[0].params, r1.phases[0].values);
+  const auto cand = candidate(c, plan[0].params, r1.phases[0].values);
   EXPECT_EQ(engine::scoreCandidate(cand, ctx, engine::Phase::Horizontal).cost, r1.phases[0].cost);
   EXPECT_TRUE(fs::exists(fs::path(r1.run_dir) / "history.csv"));
   EXPECT_TRUE(fs::exists(fs::path(r1.run_dir) / "best.json"));
@@ -216,16 +224,16 @@ TEST(Campaign, DesignFailureIsAFiniteScoredPenalty) {
   const auto c = engine::loadCampaign(writeCampaign("fail.yaml", campaignText(search)));
   const auto ctx = engine::prepareContext(c);
   const std::vector<double> zero{0.0};
-  const auto cand = engine::applyParameters(c, c.base, {0}, zero);
-  EXPECT_EQ(cand.dilqrc.design.planes[0].spec.integral, control::IntegralWeight::Explicit);
-  EXPECT_EQ(cand.dilqrc.design.planes[0].spec.q_i, 0.0);
+  const auto cand = candidate(c, {0}, zero);
+  EXPECT_EQ(cand.planes[0].design.integral, control::IntegralWeight::Explicit);
+  EXPECT_EQ(cand.planes[0].design.q_i, 0.0);
   const auto s = engine::scoreCandidate(cand, ctx, engine::Phase::Horizontal);
   EXPECT_EQ(s.status, engine::CandidateStatus::DesignFailed) << s.failure;
   EXPECT_TRUE(std::isfinite(s.cost));
   EXPECT_EQ(s.cost, 2 * c.objective.failure_penalty);
   // Same through the batch evaluator, next to a good candidate.
   const std::vector<double> one{1.0};
-  const auto good = engine::applyParameters(c, c.base, {0}, one);
+  const auto good = candidate(c, {0}, one);
   const auto b = engine::evaluateBatch({cand, good}, ctx, engine::Phase::Horizontal, 2);
   EXPECT_EQ(b[0].status, engine::CandidateStatus::DesignFailed);
   EXPECT_EQ(b[0].cost, s.cost);
@@ -241,8 +249,8 @@ TEST(Campaign, RatioParametrisation) {
       "  - {name: vertical.observer_factor, lower: 0.1, upper: 5, scale: log}\n";
   const auto c = engine::loadCampaign(writeCampaign("ratio.yaml", campaignText(search)));
   const std::vector<double> v{3.0, 0.5, 2.0};
-  const auto out = engine::applyParameters(c, c.base, {0, 1, 2}, v);
-  const auto& s = out.dilqrc.design.planes[1].spec;
+  const auto out = candidate(c, {0, 1, 2}, v);
+  const auto& s = out.planes[1].design;
   EXPECT_DOUBLE_EQ(s.Q(0, 0), 1000.0 * c.base.dilqrc.design.planes[1].spec.R);
   EXPECT_DOUBLE_EQ(s.q_i, 0.5 * s.Q(0, 0));
   EXPECT_EQ(s.observer.factor, 2.0);
@@ -419,4 +427,59 @@ TEST(CampaignPerf, DISABLED_PaperPsoWallTime) {
       std::printf(" %s = %.6g", p.names[k].c_str(), p.values[k]);
     std::printf("\n");
   }
+}
+
+// A scenario meets a controller in a campaign: their sample times must agree, and the campaign
+// is refused before anything is written.
+TEST(Campaign, ScenarioSampleTimeDifferentFromTheControllersIsRefused) {
+  std::ifstream in(tmpDir() / "step10.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  text.replace(text.find("Ts: 0.01"), 8, "Ts: 0.02");
+  std::ofstream(tmpDir() / "step10_ts.yaml") << text;
+  std::string camp = campaignText();
+  camp.replace(camp.find("step10.yaml"), 11, "step10_ts.yaml");
+  const auto c = engine::loadCampaign(writeCampaign("ts.yaml", camp));
+  expectInputError([&] { engine::runCampaign(c, opts("ts")); }, "dilqrc_paper.yaml: Ts",
+                   "expected the sample time of scenario");
+  try {
+    engine::runCampaign(c, opts("ts2"));
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("0.02 s, got 0.01 s"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(tmpDir() / "results" / "tiny" / "ts"));
+}
+
+// Search parameters are typed at load time: plane, setting and PID index.
+TEST(Campaign, SearchParametersAreTypedAtLoad) {
+  const auto c = engine::loadCampaign(writeCampaign("typed.yaml", campaignText()));
+  EXPECT_EQ(c.search[0].plane, model::Plane::Horizontal);
+  EXPECT_EQ(c.search[0].setting, config::Setting::Q11);
+  EXPECT_EQ(c.search[3].plane, model::Plane::Vertical);
+  EXPECT_EQ(c.search[3].setting, config::Setting::R);
+  std::string pid = campaignText("search:\n  - {name: h_to_uv.kd, lower: 0, upper: 1}\n");
+  pid.replace(pid.find("dilqrc_paper.yaml"), 17, "ccpidc_manual.yaml");
+  const auto p = engine::loadCampaign(writeCampaign("typed_pid.yaml", pid));
+  EXPECT_EQ(p.search[0].pid, 2);
+  EXPECT_EQ(p.search[0].setting, config::Setting::Kd);
+  EXPECT_EQ(p.search[0].plane, model::Plane::Vertical);  // drives u_v
+  const auto spec = candidate(p, {0}, {0.25});
+  EXPECT_EQ(spec.ccpidc.h_to_uv.kd, 0.25);
+  EXPECT_EQ(spec.ccpidc.h_to_uh.kd, p.base.ccpidc.h_to_uh.kd);
+}
+
+// observer_factor on a plane whose base observer is a Kalman filter would silently replace the
+// filter by pole placement: refused at load, naming the parameter and the observer kind.
+TEST(Campaign, ObserverFactorOnAKalmanObserverIsRefused) {
+  std::string text =
+      campaignText("search:\n  - {name: vertical.observer_factor, lower: 0.1, upper: 5}\n");
+  text.replace(text.find("dilqrc_paper.yaml"), 17, "dilqrc_inteco_hover.yaml");
+  expectInputError([&] { engine::loadCampaign(writeCampaign("kalman.yaml", text)); },
+                   "search[0].name", "a Kalman filter");
+  // The horizontal plane of the same design has a factor observer: accepted.
+  std::string ok =
+      campaignText("search:\n  - {name: horizontal.observer_factor, lower: 0.1, upper: 5}\n");
+  ok.replace(ok.find("dilqrc_paper.yaml"), 17, "dilqrc_inteco_hover.yaml");
+  EXPECT_NO_THROW(engine::loadCampaign(writeCampaign("kalman_h.yaml", ok)));
 }

@@ -229,7 +229,7 @@ TEST(Evaluate, EveryShippedClosedLoopScenarioRuns) {
 
 TEST(Evaluate, CsvAndTableReferences) {
   const auto s = config::loadScenario(kSrc + "/scenarios/reference_types.yaml");
-  const sim::ClosedLoopInputs in = config::closedLoopInputs(s);
+  const sim::ClosedLoopInputs in = engine::closedLoopInputs(s);
   EXPECT_NEAR(in.r_h[500], 0.5, 1e-12);        // t = 5 s: the CSV's breakpoint
   EXPECT_NEAR(in.r_h[1750], 0.1, 1e-12);       // t = 17.5 s: halfway from 0.5 to -0.3
   EXPECT_NEAR(in.r_v[200], 0.125, 1e-12);      // t = 2 s: halfway from 0 to 0.25

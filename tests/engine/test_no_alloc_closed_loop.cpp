@@ -5,15 +5,16 @@
 #include "config/controller_file.hpp"
 #include "config/scenario.hpp"
 #include "engine/controller.hpp"
+#include "engine/evaluate.hpp"
 #include "tests/util/counting_new.hpp"
 
 using namespace tras;
 
 namespace {
 long allocationsFor(const engine::AnyController& c, const config::Scenario& s, std::size_t n) {
-  sim::ClosedLoopInputs in = config::closedLoopInputs(s);
+  sim::ClosedLoopInputs in = engine::closedLoopInputs(s);
   in.r_h.resize(n), in.r_v.resize(n), in.d_in.resize(n), in.d_out.resize(n), in.noise.resize(n);
-  const sim::ClosedLoopOptions opt = config::closedLoopOptions(s);
+  const sim::ClosedLoopOptions opt = engine::closedLoopOptions(s);
   const auto& m = std::get<model::IntecoModel<double>>(s.model.model);
   return std::visit(
       [&](const auto& c0) {
