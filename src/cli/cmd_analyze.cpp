@@ -14,6 +14,7 @@
 #include "config/design_file.hpp"
 #include "control/analysis.hpp"
 #include "control/closed_loop.hpp"
+#include "engine/design_plant.hpp"
 #include "engine/run_files.hpp"
 #include "util/error.hpp"
 
@@ -42,7 +43,7 @@ int analyzeFile(const Options& o) {
     std::cout << engine::analyzeDesign(df, dir).dump(2) << "\n";
     return 0;
   }
-  const std::vector<PlaneDesign> designs = config::designAll(df);
+  const std::vector<PlaneDesign> designs = engine::designPlanes(df);
   fs::create_directories(dir);
   std::printf("design %s (%s)\n", df.name.c_str(), o.file.c_str());
   if (!df.description.empty()) std::printf("%s\n", df.description.c_str());

@@ -1,7 +1,10 @@
 #include "config/controller_file.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "config/node.hpp"
 #include "util/error.hpp"
@@ -127,6 +130,94 @@ ControllerFile loadControllerFile(const std::string& file) {
   if (!g.valid())
     root.fail("expected valid CCPIDC gains (finite, Ts > 0, u_min < u_max, Ts*Kb < 2)");
   return c;
+}
+
+namespace {
+
+YAML::Node pair(double a, double b) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  n.push_back(a);
+  n.push_back(b);
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
+}
+
+YAML::Node pidNode(const runtime::PidTerm& t) {
+  YAML::Node n;
+  n["kp"] = t.kp, n["ki"] = t.ki, n["kd"] = t.kd, n["tf"] = t.tf;
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
+}
+
+YAML::Node ccpidcNode(YAML::Node root, const runtime::CcpidcGains& g, double Ts) {
+  root["controller"] = "ccpidc";
+  root["Ts"] = Ts;
+  root["pid"]["h_to_uh"] = pidNode(g.h_to_uh);
+  root["pid"]["v_to_uv"] = pidNode(g.v_to_uv);
+  root["pid"]["h_to_uv"] = pidNode(g.h_to_uv);
+  root["pid"]["v_to_uh"] = pidNode(g.v_to_uh);
+  root["derivative_on"] = g.derivative_on == runtime::DerivativeOn::Error ? "error" : "measurement";
+  YAML::Node aw;
+  aw["kind"] = g.anti_windup == runtime::AntiWindup::BackCalculation ? "back_calculation"
+               : g.anti_windup == runtime::AntiWindup::Clamping      ? "clamping"
+                                                                     : "none";
+  aw["Kb"] = pair(g.kb[0], g.kb[1]);
+  aw.SetStyle(YAML::EmitterStyle::Flow);
+  root["anti_windup"] = aw;
+  root["saturation"]["u_h"] = pair(g.u_min[0], g.u_max[0]);
+  root["saturation"]["u_v"] = pair(g.u_min[1], g.u_max[1]);
+  YAML::Node off;
+  off["u_h"] = g.u0[0], off["u_v"] = g.u0[1];
+  off.SetStyle(YAML::EmitterStyle::Flow);
+  root["offset"] = off;
+  return root;
+}
+
+std::string emit(const YAML::Node& n, const std::string& comment) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << n;
+  return "# " + comment + "\n" + e.c_str() + "\n";
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw InputError(path, "", "cannot write the file");
+}
+
+}  // namespace
+
+std::string controllerFileYaml(const ControllerFile& c, const std::string& design_ref,
+                               const std::string& comment) {
+  YAML::Node root;
+  root["format"] = "tras-controller/1";
+  root["name"] = c.name;
+  if (!c.description.empty()) root["description"] = c.description;
+  if (c.kind == ControllerFile::Kind::Ccpidc)
+    return emit(ccpidcNode(root, c.ccpidc, c.Ts), comment);
+  const DilqrcSettings& d = c.dilqrc;
+  root["controller"] = "dilqrc";
+  root["design"] = design_ref;
+  YAML::Node aw;
+  aw["Kb_h"] = d.Kb_h, aw["Kb_v"] = d.Kb_v;
+  if (d.design.coupled) aw = YAML::Node(), aw["Kb"] = d.Kb_h;
+  aw.SetStyle(YAML::EmitterStyle::Flow);
+  root["anti_windup"] = aw;
+  root["saturation"]["u_h"] = pair(d.u_min[0], d.u_max[0]);
+  root["saturation"]["u_v"] = pair(d.u_min[1], d.u_max[1]);
+  return emit(root, comment);
+}
+
+void writeControllerFile(const ControllerFile& c, const std::string& path,
+                         const std::string& design_name) {
+  if (c.kind == ControllerFile::Kind::Dilqrc) {
+    const std::string dpath = (std::filesystem::path(path).parent_path() / design_name).string();
+    writeText(dpath, designFileYaml(c.dilqrc.design,
+                                    "Design written by tras (from " + c.dilqrc.design_file + ")"));
+  }
+  writeText(path, controllerFileYaml(c, design_name, "Controller written by tras"));
 }
 
 }  // namespace tras::config

@@ -30,4 +30,13 @@ struct ControllerFile {
 /// Reads and validates a controller file; defects are InputErrors naming file and key.
 ControllerFile loadControllerFile(const std::string& file);
 
+/// The controller file's YAML (tras-controller/1) for `c`, its design referred to as
+/// `design_ref` (DILQRC); loads back to the same values.
+std::string controllerFileYaml(const ControllerFile& c, const std::string& design_ref,
+                               const std::string& comment);
+/// Writes `c` at `path` and, for a DILQRC, its design next to it as `design_name`
+/// (designFileYaml). A failed write is an InputError naming the file.
+void writeControllerFile(const ControllerFile& c, const std::string& path,
+                         const std::string& design_name = "best_design.yaml");
+
 }  // namespace tras::config

@@ -1,6 +1,8 @@
 // Design files: parsing and validation (see design_file.hpp).
 #include "config/design_file.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
@@ -10,7 +12,6 @@
 #include "config/model_file.hpp"
 #include "config/node.hpp"
 #include "model/linear.hpp"
-#include "model/trim.hpp"
 #include "util/error.hpp"
 
 namespace tras::config {
@@ -118,65 +119,48 @@ control::ObserverSpec observerSpec(const Node& ob, Eigen::Index N, Eigen::Index 
   return o;
 }
 
-// `{model: FILE, trim: [a_h, a_v], <speed_key>: BOOL}`: the model file trimmed at the angles
-// and linearised there (shared by per-plane and coupled plants). A trim point that does not
-// exist is an InputError at `trim`.
-struct TrimmedModel {
-  model::TrimPoint t;
-  model::Linearization lin;
-  model::Output<double> y;  ///< outputs at the trim
-  bool speed = false;       ///< rotor speeds measured
-  std::string source;       ///< "model FILE (kind) trim [a_h, a_v]"
-};
-
-TrimmedModel trimmedModel(const Node& n, const char* speed_key) {
+// `{model: FILE, trim: [a_h, a_v], <speed_key>: BOOL}`: the model file to be trimmed at the
+// angles and linearised there (engine::resolveDesign); shared by per-plane and coupled plants.
+PlantSource modelSource(const Node& n, const char* speed_key, std::string& text) {
   n.allowOnly({"model", "trim", speed_key});
-  const std::string path = resolvePath(n.file(), n["model"].string());
-  const std::vector<double> at = n["trim"].numbers();
-  if (at.size() != 2) n["trim"].fail("expected two trim angles [alpha_h, alpha_v] in rad");
-  TrimmedModel r;
-  r.speed = n.has(speed_key) && n[speed_key].boolean();
-  const LoadedModel lm = loadModelFile(path);
-  std::ostringstream s;
-  s << "model " << n["model"].string() << " (" << lm.kind() << ") trim [" << at[0] << ", " << at[1]
+  PlantSource s;
+  s.kind = PlantSource::Kind::Model;
+  s.model_ref = n["model"].string();
+  s.model_file = resolvePath(n.file(), s.model_ref);
+  const Node trim = n["trim"];
+  const std::vector<double> at = trim.numbers();
+  if (at.size() != 2) trim.fail("expected two trim angles [alpha_h, alpha_v] in rad");
+  s.trim = {at[0], at[1]};
+  s.speed = n.has(speed_key) && n[speed_key].boolean();
+  s.model = std::make_shared<const LoadedModel>(loadModelFile(s.model_file));
+  s.file = n.file();
+  s.trim_key = trim.path();
+  s.trim_line = trim.line();
+  std::ostringstream t;
+  t << "model " << s.model_ref << " (" << s.model->kind() << ") trim [" << at[0] << ", " << at[1]
     << "]";
-  r.source = s.str();
-  std::visit(
-      [&](const auto& m) {
-        try {
-          r.t = model::trim(m, at[0], at[1]);
-        } catch (const ModelError& e) {
-          n["trim"].fail(e.what());
-        }
-        r.lin = model::linearize(m, r.t.x, r.t.u);
-        r.y = m.output(r.t.x);
-      },
-      lm.model);
-  return r;
+  text = t.str();
+  return s;
 }
 
-model::StateSpace plant(const Node& n, model::Plane plane, std::string& source,
-                        PlaneDesignEntry* trim_out = nullptr) {
+/// The plane's plant: printed and explicit ones complete; a model one as its source (3 states,
+/// 1 or 2 outputs; A, B, C, D left empty for engine::resolveDesign).
+model::StateSpace plant(const Node& n, PlaneDesignEntry& e) {
+  std::string& source = e.plant_source;
   if (!n.isMap())
     n.fail("expected {printed: eq11|eq12}, {model: FILE, trim: [a_h, a_v]} or {A, B, C, D}");
   if (n.has("printed")) {
     n.allowOnly({"printed"});
     const std::string which = n["printed"].choice({"eq11", "eq12"});
     source = "printed " + which + " (paper, as printed)";
+    e.plant.kind = PlantSource::Kind::Printed;
+    e.plant.printed = which;
     return model::printedModelByName(which);
   }
   if (n.has("model")) {
-    const TrimmedModel tm = trimmedModel(n, "speed_output");
-    source = tm.source + (tm.speed ? ", speed measured" : "");
-    if (trim_out) {
-      const int o = plane == model::Plane::Horizontal ? 0 : 3;
-      const int j = plane == model::Plane::Horizontal ? 0 : 1;
-      trim_out->x0 = tm.t.x.segment(o, 3);
-      trim_out->u0 = tm.t.u[j];
-      trim_out->y0 = Eigen::VectorXd::Constant(tm.speed ? 2 : 1, tm.y[j]);
-      if (tm.speed) trim_out->y0[1] = tm.y[2 + j];
-    }
-    return model::planeModel(tm.lin, plane, tm.speed);
+    e.plant = modelSource(n, "speed_output", source);
+    if (e.plant.speed) source += ", speed measured";
+    return {};
   }
   n.allowOnly({"A", "B", "C", "D"});
   model::StateSpace s;
@@ -209,11 +193,13 @@ PlaneDesignEntry planeEntry(const Node& n, model::Plane plane, const std::string
   PlaneDesignEntry e;
   e.plane = plane;
   e.key = key;
-  const model::StateSpace s = plant(n["plant"], plane, e.plant_source, &e);
+  const model::StateSpace s = plant(n["plant"], e);
   control::PlaneDesignSpec& d = e.spec;
   d.plane = key;
   d.A = s.A, d.B = s.B, d.C = s.C, d.D = s.D;
-  const auto N = s.A.rows(), p = s.C.rows();
+  const bool from_model = e.plant.kind == PlantSource::Kind::Model;
+  const Eigen::Index N = from_model ? 3 : s.A.rows();
+  const Eigen::Index p = from_model ? (e.plant.speed ? 2 : 1) : s.C.rows();
   d.Q = weight(n["Q"], N, false);
   d.R = weight(n["R"], 1, true)(0, 0);
   const Node in = n["integral"];
@@ -238,17 +224,11 @@ CoupledDesignEntry coupledEntry(const Node& n) {
   CoupledDesignEntry e;
   const Node pl = n["plant"];
   if (!pl.isMap()) pl.fail("expected {model: FILE, trim: [a_h, a_v], speed_outputs: BOOL}");
-  const TrimmedModel tm = trimmedModel(pl, "speed_outputs");
-  e.plant_source = tm.source + ", 6 states" + (tm.speed ? ", rotor speeds measured" : "");
-  const int p = tm.speed ? 4 : 2;
+  e.plant = modelSource(pl, "speed_outputs", e.plant_source);
+  e.plant_source += std::string(", 6 states") + (e.plant.speed ? ", rotor speeds measured" : "");
+  const int p = e.plant.speed ? 4 : 2;
   control::CoupledDesignSpec& d = e.spec;
-  d.A = tm.lin.A;
-  d.B = tm.lin.B;
-  d.C = tm.lin.C.topRows(p);
-  e.x0 = tm.t.x;
-  e.u0 = tm.t.u;
-  e.y0 = tm.y.head(p);
-  const Eigen::Index N = d.A.rows();
+  const Eigen::Index N = 6;
   d.Q = weight(n["Q"], N, false);
   d.R = weight(n["R"], 2, true);
   const Node in = n["integral"];
@@ -302,25 +282,131 @@ DesignFile loadDesignString(const std::string& text, const std::string& file) {
   return parse(Node::loadString(text, file), file);
 }
 
-std::vector<control::PlaneDesign> designAll(const DesignFile& d) {
-  std::vector<control::PlaneDesign> out;
-  for (const PlaneDesignEntry& e : d.planes) {
-    try {
-      out.push_back(control::designPlane(e.spec));
-    } catch (const control::DesignError& err) {
-      throw InputError(d.file, e.key, std::string("design failed: ") + err.what());
-    }
-  }
-  return out;
+namespace {
+
+YAML::Node flow(YAML::Node n) {
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
 }
 
-control::CoupledDesign designCoupled(const DesignFile& d) {
-  if (!d.coupled) throw InputError(d.file, "coupled", "expected a 'coupled' section");
-  try {
-    return control::designCoupled(d.coupled->spec);
-  } catch (const control::DesignError& err) {
-    throw InputError(d.file, "coupled", std::string("design failed: ") + err.what());
+YAML::Node matrixNode(const MatrixXd& M) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    YAML::Node row(YAML::NodeType::Sequence);
+    for (Eigen::Index j = 0; j < M.cols(); ++j) row.push_back(M(i, j));
+    n.push_back(flow(row));
   }
+  return n;
+}
+
+/// A weight as the reader takes it: a diagonal list when diagonal, else the full matrix.
+YAML::Node weightNode(const MatrixXd& W) {
+  if (!W.isDiagonal(0.0)) return matrixNode(W);
+  YAML::Node n(YAML::NodeType::Sequence);
+  for (Eigen::Index i = 0; i < W.rows(); ++i) n.push_back(W(i, i));
+  return flow(n);
+}
+
+YAML::Node observerNode(const control::ObserverSpec& o) {
+  YAML::Node n;
+  switch (o.kind) {
+    case control::ObserverSpec::Kind::Factor:
+      n["factor"] = o.factor;
+      return flow(n);
+    case control::ObserverSpec::Kind::Poles: {
+      YAML::Node p(YAML::NodeType::Sequence);
+      for (Eigen::Index i = 0; i < o.poles.size(); ++i) {
+        if (o.poles[i].imag() == 0.0) {
+          p.push_back(o.poles[i].real());
+        } else {
+          YAML::Node c(YAML::NodeType::Sequence);
+          c.push_back(o.poles[i].real());
+          c.push_back(o.poles[i].imag());
+          p.push_back(flow(c));
+        }
+      }
+      n["poles"] = flow(p);
+      return n;
+    }
+    case control::ObserverSpec::Kind::Kalman:
+      n["kalman"]["Qn"] = weightNode(o.Qn);
+      n["kalman"]["Rn"] = weightNode(o.Rn);
+      return n;
+  }
+  return n;
+}
+
+YAML::Node modelPlantNode(const PlantSource& s, const char* speed_key) {
+  YAML::Node n;
+  n["model"] = std::filesystem::absolute(s.model_file).lexically_normal().string();
+  YAML::Node t(YAML::NodeType::Sequence);
+  t.push_back(s.trim[0]);
+  t.push_back(s.trim[1]);
+  n["trim"] = flow(t);
+  if (s.speed) n[speed_key] = true;
+  return n;
+}
+
+YAML::Node planeNode(const PlaneDesignEntry& e) {
+  YAML::Node n;
+  const control::PlaneDesignSpec& d = e.spec;
+  switch (e.plant.kind) {
+    case PlantSource::Kind::Printed:
+      n["plant"]["printed"] = e.plant.printed;
+      break;
+    case PlantSource::Kind::Model:
+      n["plant"] = modelPlantNode(e.plant, "speed_output");
+      break;
+    case PlantSource::Kind::Explicit:
+      n["plant"]["A"] = matrixNode(d.A);
+      n["plant"]["B"] = matrixNode(d.B);
+      n["plant"]["C"] = matrixNode(d.C);
+      break;
+  }
+  n["Q"] = weightNode(d.Q);
+  n["R"] = d.R;
+  YAML::Node in;
+  in["convention"] = d.integral == control::IntegralWeight::Paper ? "paper" : "explicit";
+  if (d.integral == control::IntegralWeight::Explicit) in["q_i"] = d.q_i;
+  n["integral"] = flow(in);
+  n["observer"] = observerNode(d.observer);
+  n["Ts"] = d.Ts;
+  return n;
+}
+
+YAML::Node coupledNode(const CoupledDesignEntry& e) {
+  YAML::Node n;
+  const control::CoupledDesignSpec& d = e.spec;
+  n["plant"] = modelPlantNode(e.plant, "speed_outputs");
+  n["Q"] = weightNode(d.Q);
+  n["R"] = weightNode(d.R);
+  YAML::Node in;
+  in["convention"] = d.integral == control::IntegralWeight::Paper ? "paper" : "explicit";
+  if (d.integral == control::IntegralWeight::Explicit) {
+    YAML::Node q(YAML::NodeType::Sequence);
+    q.push_back(d.q_i[0]);
+    q.push_back(d.q_i[1]);
+    in["q_i"] = flow(q);
+  }
+  n["integral"] = flow(in);
+  n["observer"] = observerNode(d.observer);
+  n["Ts"] = d.Ts;
+  return n;
+}
+
+}  // namespace
+
+std::string designFileYaml(const DesignFile& d, const std::string& comment) {
+  YAML::Node root;
+  root["format"] = "tras-design/1";
+  root["name"] = d.name;
+  if (!d.description.empty()) root["description"] = d.description;
+  for (const PlaneDesignEntry& e : d.planes) root[e.key] = planeNode(e);
+  if (d.coupled) root["coupled"] = coupledNode(*d.coupled);
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << root;
+  return "# " + comment + "\n" + out.c_str() + "\n";
 }
 
 }  // namespace tras::config

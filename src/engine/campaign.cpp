@@ -1,7 +1,5 @@
 #include "engine/campaign.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -10,7 +8,6 @@
 #include <optional>
 #include <sstream>
 
-#include "config/node.hpp"
 #include "engine/batch.hpp"
 #include "engine/journal.hpp"
 #include "engine/problem.hpp"
@@ -87,125 +84,7 @@ void writeHistory(const fs::path& dir, const std::vector<HistoryRow>& rows) {
   writeText(dir / "history.csv", s.str());
 }
 
-// ---- YAML writers ----------------------------------------------------------------------------
-
-YAML::Node seq(std::initializer_list<double> v) {
-  YAML::Node n(YAML::NodeType::Sequence);
-  for (double x : v) n.push_back(x);
-  n.SetStyle(YAML::EmitterStyle::Flow);
-  return n;
-}
-
-YAML::Node weightNode(const Eigen::MatrixXd& W) {
-  YAML::Node n(YAML::NodeType::Sequence);
-  const bool diag = W.isDiagonal(0.0);
-  for (Eigen::Index i = 0; i < W.rows(); ++i) {
-    if (diag) {
-      n.push_back(W(i, i));
-    } else {
-      YAML::Node row(YAML::NodeType::Sequence);
-      for (Eigen::Index j = 0; j < W.cols(); ++j) row.push_back(W(i, j));
-      row.SetStyle(YAML::EmitterStyle::Flow);
-      n.push_back(row);
-    }
-  }
-  if (diag) n.SetStyle(YAML::EmitterStyle::Flow);
-  return n;
-}
-
-std::string emit(const YAML::Node& n, const std::string& comment) {
-  YAML::Emitter e;
-  e.SetDoublePrecision(17);
-  e << n;
-  return "# " + comment + "\n" + e.c_str() + "\n";
-}
-
-YAML::Node pidNode(const runtime::PidTerm& t) {
-  YAML::Node n;
-  n["kp"] = t.kp, n["ki"] = t.ki, n["kd"] = t.kd, n["tf"] = t.tf;
-  n.SetStyle(YAML::EmitterStyle::Flow);
-  return n;
-}
-
 }  // namespace
-
-void writeControllerFile(const config::ControllerFile& c, const std::string& path,
-                         const std::string& design_name) {
-  YAML::Node root;
-  root["format"] = "tras-controller/1";
-  root["name"] = c.name;
-  if (!c.description.empty()) root["description"] = c.description;
-  YAML::Node sat;
-  if (c.kind == config::ControllerFile::Kind::Dilqrc) {
-    const config::DilqrcSettings& d = c.dilqrc;
-    // The design: the base file's YAML with the tuned values written from memory.
-    YAML::Node des = YAML::LoadFile(d.design_file);
-    des["name"] = fs::path(design_name).stem().string();
-    des["description"] = "tuned from " + d.design.name + ": " + c.description;
-    for (const auto& e : d.design.planes) {
-      YAML::Node p = des[e.key];
-      if (p["plant"] && p["plant"]["model"])
-        p["plant"]["model"] =
-            fs::absolute(config::resolvePath(d.design_file, p["plant"]["model"].as<std::string>()))
-                .lexically_normal()
-                .string();
-      p["Q"] = weightNode(e.spec.Q);
-      p["R"] = e.spec.R;
-      YAML::Node in;
-      if (e.spec.integral == control::IntegralWeight::Paper) {
-        in["convention"] = "paper";
-      } else {
-        in["convention"] = "explicit";
-        in["q_i"] = e.spec.q_i;
-      }
-      in.SetStyle(YAML::EmitterStyle::Flow);
-      p["integral"] = in;
-      if (e.spec.observer.kind == control::ObserverSpec::Kind::Factor) {
-        YAML::Node ob;
-        ob["factor"] = e.spec.observer.factor;
-        ob.SetStyle(YAML::EmitterStyle::Flow);
-        p["observer"] = ob;
-      }
-      p["Ts"] = e.spec.Ts;
-    }
-    const fs::path dpath = fs::path(path).parent_path() / design_name;
-    writeText(dpath,
-              emit(des, "Tuned design written by a tras campaign (from " + d.design_file + ")"));
-    root["controller"] = "dilqrc";
-    root["design"] = design_name;
-    YAML::Node aw;
-    aw["Kb_h"] = d.Kb_h, aw["Kb_v"] = d.Kb_v;
-    aw.SetStyle(YAML::EmitterStyle::Flow);
-    root["anti_windup"] = aw;
-    sat["u_h"] = seq({d.u_min[0], d.u_max[0]});
-    sat["u_v"] = seq({d.u_min[1], d.u_max[1]});
-  } else {
-    const runtime::CcpidcGains& g = c.ccpidc;
-    root["controller"] = "ccpidc";
-    root["Ts"] = c.Ts;
-    YAML::Node pid;
-    pid["h_to_uh"] = pidNode(g.h_to_uh), pid["v_to_uv"] = pidNode(g.v_to_uv);
-    pid["h_to_uv"] = pidNode(g.h_to_uv), pid["v_to_uh"] = pidNode(g.v_to_uh);
-    root["pid"] = pid;
-    root["derivative_on"] =
-        g.derivative_on == runtime::DerivativeOn::Error ? "error" : "measurement";
-    YAML::Node aw;
-    aw["kind"] = g.anti_windup == runtime::AntiWindup::BackCalculation ? "back_calculation"
-                 : g.anti_windup == runtime::AntiWindup::Clamping      ? "clamping"
-                                                                       : "none";
-    aw["Kb"] = seq({g.kb[0], g.kb[1]});
-    aw.SetStyle(YAML::EmitterStyle::Flow);
-    root["anti_windup"] = aw;
-    sat["u_h"] = seq({g.u_min[0], g.u_max[0]});
-    sat["u_v"] = seq({g.u_min[1], g.u_max[1]});
-    YAML::Node off;
-    off["u_h"] = g.u0[0], off["u_v"] = g.u0[1];
-    off.SetStyle(YAML::EmitterStyle::Flow);
-    root["offset"] = off;
-  }
-  root["saturation"] = sat;
-  writeText(path, emit(root, "Tuned controller written by a tras campaign"));
-}
 
 void validateTuner(const config::CampaignFile& c) {
   for (const PhasePlan& p : phasePlan(c)) {
@@ -387,7 +266,7 @@ json planeScores(const config::CampaignFile& c, const CandidateScore& s) {
 void writeBestFiles(const config::CampaignFile& c, const fs::path& dir, const std::string& hash,
                     const CampaignResult& res, const ControllerSpec& tuned,
                     const CampaignContext& ctx) {
-  writeControllerFile(res.tuned, (dir / "best_controller.yaml").string());
+  config::writeControllerFile(res.tuned, (dir / "best_controller.yaml").string());
   json best = {{"campaign", c.name},
                {"hash", hash},
                {"tuner", c.tuner.name},
@@ -509,8 +388,11 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
   res.tuned = withSettings(c.base, current);
   res.tuned.name = c.base.name + "_" + c.name;
   res.tuned.description = "tuned by campaign " + c.name + " from " + c.base.name;
-  if (res.tuned.kind == config::ControllerFile::Kind::Dilqrc)
-    res.tuned.dilqrc.design.name = "best_design";
+  if (res.tuned.kind == config::ControllerFile::Kind::Dilqrc) {
+    config::DesignFile& d = res.tuned.dilqrc.design;
+    d.description = "tuned by campaign " + c.name + " from design " + d.name;
+    d.name = "best_design";
+  }
   writeBestFiles(c, dir, hash, res, current, *ctx);
   res.completed = true;
   res.seconds = secondsSince(t_start);

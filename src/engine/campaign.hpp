@@ -9,9 +9,8 @@
 //                        "cost"}; flushed after every batch
 //   history.csv          phase, iteration, evaluations, batch_best, best_cost
 //   best.json            per phase the best parameters and cost, the tuned parameter set
-//   best_controller.yaml the tuned controller (+ best_design.yaml for DILQRC: the base design's
-//                        plant sections, model paths made absolute, with the tuned Q, R, integral
-//                        and observer written from the in-memory values)
+//   best_controller.yaml the tuned controller (+ best_design.yaml for DILQRC), written from the
+//                        tuned values by config::writeControllerFile (model paths absolute)
 //   best/<scenario>/     the tuned controller's simulation on each campaign scenario (traces,
 //                        metrics, as tras simulate writes them)
 // Phases: decoupled mode tunes the horizontal parameters (cost: horizontal plane) and then the
@@ -82,10 +81,5 @@ struct CampaignResult {
 };
 
 CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o = {});
-
-/// Writes `c` as a controller file at `path` (DILQRC: also its design next to it as
-/// `design_name`).
-void writeControllerFile(const config::ControllerFile& c, const std::string& path,
-                         const std::string& design_name = "best_design.yaml");
 
 }  // namespace tras::engine

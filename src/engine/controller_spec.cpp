@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/design_plant.hpp"
+
 namespace tras::engine {
 namespace {
 
@@ -87,14 +89,15 @@ ControllerSpec controllerSpec(const config::ControllerFile& c) {
   s.ccpidc = c.ccpidc;
   if (c.kind == ControllerSpec::Kind::Ccpidc) return s;
   const config::DilqrcSettings& d = c.dilqrc;
-  if (d.design.coupled) {
-    const config::CoupledDesignEntry& e = *d.design.coupled;
+  const config::DesignFile design = resolvedDesign(d.design);  // trim + linearise model plants
+  if (design.coupled) {
+    const config::CoupledDesignEntry& e = *design.coupled;
     s.coupled = CoupledSpec{
         e.spec, {e.x0, e.u0, e.y0}, {d.Kb_h, {d.u_min[0], d.u_min[1]}, {d.u_max[0], d.u_max[1]}}};
     return s;
   }
-  for (std::size_t p = 0; p < d.design.planes.size(); ++p) {
-    const config::PlaneDesignEntry& e = d.design.planes[p];
+  for (std::size_t p = 0; p < design.planes.size(); ++p) {
+    const config::PlaneDesignEntry& e = design.planes[p];
     s.planes.push_back(
         {e.key, e.spec, trimOf(e), PlaneRuntime{p == 0 ? d.Kb_h : d.Kb_v, d.u_min[p], d.u_max[p]}});
   }
@@ -115,7 +118,9 @@ config::ControllerFile withSettings(config::ControllerFile file, const Controlle
   file.ccpidc = spec.ccpidc;
   config::DilqrcSettings& d = file.dilqrc;
   for (std::size_t p = 0; p < spec.planes.size() && p < d.design.planes.size(); ++p) {
-    d.design.planes[p].spec = spec.planes[p].design;
+    control::PlaneDesignSpec& f = d.design.planes[p].spec;
+    const control::PlaneDesignSpec& v = spec.planes[p].design;
+    f.Q = v.Q, f.R = v.R, f.integral = v.integral, f.q_i = v.q_i, f.observer = v.observer;
     (p == 0 ? d.Kb_h : d.Kb_v) = spec.planes[p].runtime.Kb;
   }
   return file;

@@ -1,5 +1,7 @@
 #include "engine/run_files.hpp"
 
+#include "engine/design_plant.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -172,7 +174,7 @@ void writeFrequencyResponse(const fs::path& path, const PlaneDesign& d) {
 }
 
 nlohmann::json analyzeDesign(const config::DesignFile& df, const fs::path& dir, bool write_json) {
-  const std::vector<PlaneDesign> designs = config::designAll(df);
+  const std::vector<PlaneDesign> designs = designPlanes(df);
   fs::create_directories(dir);
   nlohmann::json j;
   j["design_file"] = df.file;

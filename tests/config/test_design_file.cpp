@@ -5,6 +5,7 @@
 #include <string>
 
 #include "config/design_file.hpp"
+#include "engine/design_plant.hpp"
 #include "util/error.hpp"
 
 using namespace tras;
@@ -31,7 +32,7 @@ void expectRefused(const std::string& text, std::initializer_list<const char*> f
                    bool design_too = false) {
   try {
     const config::DesignFile d = config::loadDesignString(text, "t.yaml");
-    if (design_too) config::designAll(d);
+    if (design_too) engine::designPlanes(d);
     FAIL() << "accepted:\n" << text;
   } catch (const InputError& e) {
     const std::string m = e.what();
@@ -44,7 +45,7 @@ TEST(DesignFile, ShippedFilesLoadAndDesign) {
   for (const char* f : {"paper_table3.yaml", "inteco_hover.yaml"}) {
     const config::DesignFile d = config::loadDesignFile(kDesigns + f);
     EXPECT_EQ(d.planes.size(), 2u) << f;
-    const auto designs = config::designAll(d);
+    const auto designs = engine::designPlanes(d);
     for (const auto& p : designs) EXPECT_TRUE(control::analyzePlane(p).stable) << f;
   }
   const config::DesignFile p = config::loadDesignFile(kDesigns + "paper_table3.yaml");
@@ -58,7 +59,7 @@ TEST(DesignFile, ValidExplicitPlant) {
   const config::DesignFile d = config::loadDesignString(design(kPlant), "t.yaml");
   ASSERT_EQ(d.planes.size(), 1u);
   EXPECT_EQ(d.planes[0].spec.A.rows(), 3);
-  EXPECT_NO_THROW(config::designAll(d));
+  EXPECT_NO_THROW(engine::designPlanes(d));
 }
 
 TEST(DesignFile, NonFiniteMatrixEntry) {

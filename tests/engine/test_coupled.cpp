@@ -7,6 +7,7 @@
 #include "config/controller_file.hpp"
 #include "config/scenario.hpp"
 #include "engine/controller.hpp"
+#include "engine/design_plant.hpp"
 #include "engine/evaluate.hpp"
 #include "engine/gains.hpp"
 
@@ -25,7 +26,8 @@ TEST(Coupled, ShippedControllerBuildsCoupled) {
   ASSERT_TRUE(bc.coupled.has_value());
   EXPECT_TRUE(bc.designs.empty());
   ASSERT_TRUE(std::holds_alternative<sim::CoupledDilqrc<4>>(bc.controller));
-  const auto& e = *c.dilqrc.design.coupled;
+  const config::DesignFile resolved = engine::resolvedDesign(c.dilqrc.design);
+  const auto& e = *resolved.coupled;
   EXPECT_NEAR(e.u0[1], 0.3048, 1e-3);  // hover trim
   EXPECT_NEAR(e.y0[3], e.x0[5], 1e-12);
   const auto g = engine::runtimeGainsCoupled<4>(*bc.coupled, {e.x0, e.u0, e.y0}, {}, c.Ts);
