@@ -1,9 +1,10 @@
 #pragma once
-// The campaign journal: JSON Lines, append-only while a run goes on. Line 1 is the header
-// ({"type": "header", "format": "tras-journal/1", "campaign", "hash" (FNV-1a 64 of the campaign
-// file's bytes, 16 hex digits), "tuner", "seed", "mode"}); then one {"type": "eval", ...} object
-// per evaluation (see campaign.hpp). The writer flushes after every batch, so a kill leaves at
-// worst one torn last line, which the reader ignores.
+// The campaign journal (journal.jsonl): JSON Lines, append-only while a run goes on. Line 1 is
+// the header ({"type": "header", "format": "tras-journal/1", "campaign", "file" (the campaign
+// copy in the run directory), "hash" (FNV-1a 64 of the campaign file and every file it reads,
+// 16 hex digits), "tuner", "seed", "budget", "mode"}); then one {"type": "eval", ...} object per
+// evaluation (engine/campaign.hpp). The writer flushes after every batch, so a kill leaves at
+// worst one torn last line, which the reader ignores. The one reader and writer of the journal.
 #include <cstdint>
 #include <fstream>
 #include <string>
@@ -12,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace tras::engine {
+namespace tras::results {
 
 /// FNV-1a 64-bit hash of bytes, and its 16-digit lower-case hex form.
 std::uint64_t fnv1a64(std::string_view bytes);
@@ -31,6 +32,23 @@ struct JournalContents {
 /// (no header, an unparsable line in the middle) is an InputError naming the file and line.
 JournalContents readJournal(const std::string& path);
 
+/// The header's fields.
+struct JournalHeader {
+  std::string campaign, file, hash, tuner, mode;
+  std::uint64_t seed = 0;
+  std::size_t budget = 0;
+};
+nlohmann::json headerJson(const JournalHeader& h);
+/// The header of parsed contents; an InputError naming `path` if a field is missing.
+JournalHeader parseHeader(const nlohmann::json& header, const std::string& path);
+
+/// What a report shows of a journal: the header, evaluations and failed evaluations.
+struct JournalSummary {
+  JournalHeader header;
+  std::size_t evaluations = 0, failed = 0;
+};
+JournalSummary summarizeJournal(const std::string& path);
+
 class JournalWriter {
  public:
   /// Opens for appending; truncate = true starts an empty file.
@@ -43,4 +61,4 @@ class JournalWriter {
   std::ofstream out_;
 };
 
-}  // namespace tras::engine
+}  // namespace tras::results

@@ -1,11 +1,12 @@
-#include "engine/journal.hpp"
+#include "results/journal.hpp"
 
 #include <cstdio>
 #include <sstream>
 
+#include "results/names.hpp"
 #include "util/error.hpp"
 
-namespace tras::engine {
+namespace tras::results {
 
 std::uint64_t fnv1a64(std::string_view bytes) {
   std::uint64_t h = 14695981039346656037ull;
@@ -59,6 +60,41 @@ JournalContents readJournal(const std::string& path) {
   return j;
 }
 
+nlohmann::json headerJson(const JournalHeader& h) {
+  return {{"type", "header"}, {"format", kJournalFormat}, {"campaign", h.campaign},
+          {"file", h.file},   {"hash", h.hash},           {"tuner", h.tuner},
+          {"seed", h.seed},   {"budget", h.budget},       {"mode", h.mode}};
+}
+
+JournalHeader parseHeader(const nlohmann::json& j, const std::string& path) {
+  JournalHeader h;
+  try {
+    h.campaign = j.at("campaign").get<std::string>();
+    h.file = j.at("file").get<std::string>();
+    h.hash = j.at("hash").get<std::string>();
+    h.tuner = j.at("tuner").get<std::string>();
+    h.mode = j.at("mode").get<std::string>();
+    h.seed = j.at("seed").get<std::uint64_t>();
+    h.budget = j.at("budget").get<std::size_t>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path, "line 1", std::string("expected the journal header's fields (") +
+                                         e.what() + ")");
+  }
+  return h;
+}
+
+JournalSummary summarizeJournal(const std::string& path) {
+  const JournalContents c = readJournal(path);
+  JournalSummary s;
+  s.header = parseHeader(c.header, path);
+  for (const auto& e : c.evals)
+    if (e.value("type", "") == "eval") {
+      ++s.evaluations;
+      if (e.value("status", "ok") != "ok") ++s.failed;
+    }
+  return s;
+}
+
 JournalWriter::JournalWriter(const std::string& path, bool truncate)
     : path_(path), out_(path, std::ios::binary | (truncate ? std::ios::trunc : std::ios::app)) {
   if (!out_) throw InputError(path, "", "cannot write the journal");
@@ -73,4 +109,4 @@ void JournalWriter::flush() {
   if (!out_) throw InputError(path_, "", "writing the journal failed");
 }
 
-}  // namespace tras::engine
+}  // namespace tras::results

@@ -1,0 +1,65 @@
+#include "results/json_util.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "results/names.hpp"
+#include "util/error.hpp"
+
+namespace tras::results {
+namespace fs = std::filesystem;
+
+nlohmann::json num(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
+
+double numberOr(const nlohmann::json& j, const char* key, double null_value) {
+  if (!j.is_object() || !j.contains(key)) return null_value;
+  const auto& v = j.at(key);
+  if (v.is_number()) return v.get<double>();
+  if (v.is_boolean()) return v.get<bool>() ? 1.0 : 0.0;
+  return null_value;
+}
+
+double number(const nlohmann::json& j, const char* key) {
+  return numberOr(j, key, std::numeric_limits<double>::quiet_NaN());
+}
+
+nlohmann::json matrixJson(const Eigen::MatrixXd& M) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < M.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < M.cols(); ++c) row.push_back(M(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+nlohmann::json readJsonFile(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), "", "cannot read the file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  try {
+    return nlohmann::json::parse(ss.str());
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string(), "", std::string("expected JSON (") + e.what() + ")");
+  }
+}
+
+void writeJsonFile(const fs::path& file, const nlohmann::json& j) {
+  std::ofstream f(file, std::ios::binary | std::ios::trunc);
+  f << j.dump(2) << "\n";
+  if (!f) throw InputError(file.string(), "", "cannot write the file");
+}
+
+std::string copyInput(const std::string& file, const fs::path& dir) {
+  const fs::path rel = fs::path(file::kInputs) / fs::path(file).filename();
+  fs::create_directories(dir / file::kInputs);
+  fs::copy_file(file, dir / rel, fs::copy_options::overwrite_existing);
+  return rel.generic_string();
+}
+
+}  // namespace tras::results

@@ -1,0 +1,64 @@
+#pragma once
+// tables.json (tras-tables/1): the assessment after a campaign as data — Table 3 (tuned
+// weights), section 7 (linear analysis), Tables 4-7 and the observer study (ours | paper per
+// metric). tables.md and the report's tables are both rendered from it (textTables).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tras::results {
+
+struct Table3Row {
+  std::string plane;
+  double Q11, R;
+  std::vector<double> K;
+  double Ke, paper_Q11, paper_R;  ///< NaN without the paper's values
+};
+
+struct Section7Row {
+  std::string plane;
+  double bandwidth, paper_bandwidth, gm_db, paper_gm_db, pm_deg, paper_pm_deg;
+};
+
+/// A metric table: rows controller x plane, per key (rt st ov iae iac tv) ours and the paper's.
+struct MetricRow {
+  std::string controller, plane;
+  bool failed = false;
+  bool unsettled = false;  ///< the run did not settle (ST = run length)
+  std::vector<double> ours, paper;  ///< per key; NaN where absent
+};
+struct MetricTable {
+  std::string title, scenario, experiment;  ///< experiment: step | square | disturbance | ""
+  std::vector<std::string> keys;
+  std::vector<MetricRow> rows;
+};
+
+struct AssessmentTables {
+  std::string campaign, label;  ///< the campaign's name, the tuned controller's label
+  std::vector<std::string> notes;  ///< how each controller came about
+  std::vector<Table3Row> table3;   ///< empty unless the tuned controller is a DILQRC
+  std::vector<Section7Row> section7;
+  std::vector<MetricTable> tables;
+};
+
+/// A rendered table: cells as text, right-aligned columns marked.
+struct TextTable {
+  std::string title;
+  std::vector<std::string> header;
+  std::vector<bool> right;
+  std::vector<std::vector<std::string>> rows;
+};
+/// The heading, the introduction and the notes.
+std::string tablesHeading(const AssessmentTables& t);
+std::string tablesIntroduction();
+/// Every table of `t` as text, in order (Table 3, section 7, the metric tables).
+std::vector<TextTable> textTables(const AssessmentTables& t);
+/// tables.md.
+std::string tablesMarkdown(const AssessmentTables& t);
+
+/// dir/tables.json (with "runs": every metric row flattened, for scripts).
+void writeTables(const std::filesystem::path& dir, const AssessmentTables& t);
+/// dir/tables.json; InputError naming the file and key on a defect.
+AssessmentTables readTables(const std::filesystem::path& dir);
+
+}  // namespace tras::results

@@ -1,0 +1,164 @@
+#include "results/tuning_files.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "results/json_util.hpp"
+#include "results/names.hpp"
+#include "util/error.hpp"
+
+namespace tras::results {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+json planeJson(const ScenarioOutcome::Plane& p) {
+  return {{"st", p.st}, {"ov", p.ov}, {"iae", p.iae}};
+}
+ScenarioOutcome::Plane planeFrom(const json& j) {
+  return {number(j, "st"), number(j, "ov"), number(j, "iae")};
+}
+}  // namespace
+
+void writeBest(const fs::path& file, const BestRecord& b) {
+  json best = {{"campaign", b.campaign},
+               {"hash", b.hash},
+               {"tuner", b.tuner},
+               {"seed", b.seed},
+               {"controller", b.controller}};
+  json phases = json::array(), all = json::object();
+  for (const auto& p : b.phases) {
+    json params = json::object();
+    for (const auto& [k, v] : p.parameters) params[k] = v, all[k] = v;
+    phases.push_back({{"phase", p.phase},
+                      {"parameters", params},
+                      {"x", p.x},
+                      {"cost", p.cost},
+                      {"evaluations", p.evaluations},
+                      {"iterations", p.iterations}});
+  }
+  best["phases"] = phases;
+  best["parameters"] = all;
+  json sc = json::array();
+  for (const auto& s : b.tuned_on_scenarios)
+    sc.push_back({{"file", s.file},
+                  {"status", s.status},
+                  {"cost_both_planes", s.cost_both_planes},
+                  {"horizontal", planeJson(s.horizontal)},
+                  {"vertical", planeJson(s.vertical)}});
+  best["tuned_on_scenarios"] = sc;
+  writeJsonFile(file, best);
+}
+
+BestRecord readBest(const fs::path& file) {
+  const json j = readJsonFile(file);
+  BestRecord b;
+  try {
+    b.campaign = j.at("campaign").get<std::string>();
+    b.hash = j.at("hash").get<std::string>();
+    b.tuner = j.at("tuner").get<std::string>();
+    b.seed = j.at("seed").get<std::uint64_t>();
+    b.controller = j.at("controller").get<std::string>();
+    for (const json& p : j.at("phases"))
+      b.phases.push_back({p.at("phase").get<std::string>(),
+                          p.at("parameters").get<std::map<std::string, double>>(),
+                          p.at("x").get<std::vector<double>>(), number(p, "cost"),
+                          p.at("evaluations").get<std::size_t>(),
+                          p.at("iterations").get<std::size_t>()});
+    for (const json& s : j.at("tuned_on_scenarios"))
+      b.tuned_on_scenarios.push_back({s.at("file").get<std::string>(),
+                                      s.at("status").get<std::string>(),
+                                      number(s, "cost_both_planes"), planeFrom(s.at("horizontal")),
+                                      planeFrom(s.at("vertical"))});
+  } catch (const json::exception& e) {
+    throw InputError(file.string(), "", std::string("expected best.json's keys (") + e.what() + ")");
+  }
+  return b;
+}
+
+void writeHistory(const fs::path& file, const std::vector<HistoryRow>& rows) {
+  std::ostringstream s;
+  s.precision(17);
+  s << csvHeader(kHistoryColumns);
+  for (const auto& r : rows)
+    s << r.phase << ',' << r.iteration << ',' << r.evaluations << ',' << r.batch_best << ','
+      << r.best_cost << '\n';
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << s.str();
+  if (!out) throw InputError(file.string(), "", "cannot write the file");
+}
+
+std::vector<HistoryRow> readHistory(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string(), "", "cannot read the file");
+  std::string line;
+  std::getline(in, line);
+  if (line + "\n" != csvHeader(kHistoryColumns))
+    throw InputError(file.string(), "line 1", "expected the header " + csvHeader(kHistoryColumns));
+  std::vector<HistoryRow> rows;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    std::istringstream ls(line);
+    HistoryRow r;
+    std::string it, ev, bb, best;
+    if (!std::getline(ls, r.phase, ',') || !std::getline(ls, it, ',') ||
+        !std::getline(ls, ev, ',') || !std::getline(ls, bb, ',') || !std::getline(ls, best))
+      throw InputError(file.string(), "line " + std::to_string(n), "expected 5 columns");
+    try {
+      r.iteration = std::stoul(it), r.evaluations = std::stoul(ev);
+      r.batch_best = std::stod(bb), r.best_cost = std::stod(best);
+    } catch (const std::exception&) {
+      throw InputError(file.string(), "line " + std::to_string(n), "expected numbers");
+    }
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+}  // namespace tras::results
+
+namespace tras::results {
+
+void writeCompareTable(const std::filesystem::path& file, const std::vector<CompareRow>& rows) {
+  std::ofstream csv(file);
+  csv << csvHeader(kCompareColumns);
+  for (const auto& r : rows)
+    csv << '"' << r.tuner << "\"," << r.phase << ',' << r.evaluations << ',' << r.median << ','
+        << r.min << ',' << r.max << ',' << r.seeds << "\n";
+  if (!csv) throw InputError(file.string(), "", "cannot write the file");
+}
+
+std::vector<CompareRow> readCompareTable(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string(), "", "cannot read the file");
+  std::string line;
+  std::getline(in, line);
+  if (line + "\n" != csvHeader(kCompareColumns))
+    throw InputError(file.string(), "line 1", "expected the header " + csvHeader(kCompareColumns));
+  std::vector<CompareRow> rows;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const auto q = line.find("\",");
+    if (line[0] != '"' || q == std::string::npos)
+      throw InputError(file.string(), "line " + std::to_string(n), "expected a quoted tuner");
+    CompareRow r;
+    r.tuner = line.substr(1, q - 1);
+    std::istringstream ls(line.substr(q + 2));
+    std::string ev, med, lo, hi, seeds;
+    if (!std::getline(ls, r.phase, ',') || !std::getline(ls, ev, ',') ||
+        !std::getline(ls, med, ',') || !std::getline(ls, lo, ',') || !std::getline(ls, hi, ',') ||
+        !std::getline(ls, seeds))
+      throw InputError(file.string(), "line " + std::to_string(n), "expected 7 columns");
+    try {
+      r.evaluations = std::stoul(ev), r.seeds = std::stoul(seeds);
+      r.median = std::stod(med), r.min = std::stod(lo), r.max = std::stod(hi);
+    } catch (const std::exception&) {
+      throw InputError(file.string(), "line " + std::to_string(n), "expected numbers");
+    }
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+}  // namespace tras::results
