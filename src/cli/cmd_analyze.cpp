@@ -14,7 +14,9 @@
 #include "config/design_file.hpp"
 #include "control/analysis.hpp"
 #include "control/closed_loop.hpp"
-#include "engine/run_files.hpp"
+#include "engine/run_record.hpp"
+#include "results/analysis_files.hpp"
+#include "results/manifest.hpp"
 #include "util/error.hpp"
 
 namespace tras::cli {
@@ -38,8 +40,13 @@ int analyzeFile(const Options& o) {
   const config::DesignFile df = config::loadDesignFile(o.file);
   const fs::path dir =
       o.out.empty() ? fs::path("results") / ("analyze-" + df.name) : fs::path(o.out);
+  const auto manifest = [&] {
+    results::writeManifest(dir, results::newManifest(results::RunKind::Analyze, df.name,
+                                                     {results::hashInput("design", o.file)}));
+  };
   if (o.json) {
     std::cout << engine::analyzeDesign(df, dir).dump(2) << "\n";
+    manifest();
     return 0;
   }
   const std::vector<PlaneDesign> designs = config::designAll(df);
@@ -50,13 +57,13 @@ int analyzeFile(const Options& o) {
     const config::PlaneDesignEntry& e = df.planes[i];
     const PlaneDesign& d = designs[i];
     const PlaneAnalysis a = control::analyzePlane(d);
-    const engine::PaperSection7 pv = engine::paperSection7(e.plane);
+    const results::PaperSection7 pv = results::paperSection7(e.plane);
     const fs::path csv = dir / (e.key + "_freqresp.csv");
-    engine::writeFrequencyResponse(csv, d);
+    results::writeFrequencyResponse(csv, d);
     std::printf("\n== %s plane: %s\n", e.key.c_str(), e.plant_source.c_str());
     std::printf("  integral %s, R = %g, observer %s, Ts = %g s\n",
-                engine::integralConvention(d.spec).c_str(), d.spec.R,
-                engine::observerText(d.spec.observer).c_str(), d.spec.Ts);
+                results::integralConvention(d.spec).c_str(), d.spec.R,
+                results::observerText(d.spec.observer).c_str(), d.spec.Ts);
     printRow("K", d.K);
     std::printf("  K_e  = %.6g   (u = -K xhat + K_e x_a, x_a' = r - y)\n", d.Ke);
     printRow("L'", d.L.transpose());
@@ -86,6 +93,7 @@ int analyzeFile(const Options& o) {
   std::printf(
       "\n(*) the paper's estimates from MATLAB/Simulink linear analysis of their loops (their\n"
       "    loop-opening point is not stated); ours: the loop broken at the plant input.\n");
+  manifest();
   return 0;
 }
 

@@ -31,7 +31,7 @@ int identify(const IdentifyOptions& o) {
   std::ostream& log = o.quiet ? static_cast<std::ostream&>(sink) : std::cout;
   const std::string model = identify::runIdentify(c, dir.string(), log);
   if (!o.quiet)
-    std::cout << "wrote " << dir.string() << "/ (model.yaml, report.md, identification.json, "
+    std::cout << "wrote " << dir.string() << "/ (model.yaml, identification.json, manifest.json, "
               << (c.dynamic ? "fit_*.csv, replay.yaml, " : "")
               << (c.has_static ? "static_fit.csv, " : "") << "inputs/)\nidentified model: " << model
               << "\n";
@@ -49,15 +49,16 @@ void addIdentifyCommand(CLI::App& app, std::function<int()>& run) {
       "CSV or MATLAB .mat (v5, v7.3, Simulink structure with time) with a signal mapping, the\n"
       "base model, free parameters with bounds, outputs and weights, shooting segments, the\n"
       "delay search, the validation split, and static rotor-characteristic fits). Writes\n"
-      "results/identify-<config stem>/: model.yaml (loads in simulate/tune), report.md,\n"
+      "results/identify-<config stem>/: model.yaml (loads in simulate/tune),\n"
       "identification.json, fit_estimation.csv, fit_validation.csv, static_fit.csv,\n"
-      "replay.yaml and inputs/. Bad data (non-increasing or non-uniform time, NaN/Inf, length\n"
+      "replay.yaml, inputs/, manifest.json and the report. Bad data (non-increasing or non-uniform "
+      "time, NaN/Inf, length\n"
       "mismatch, implausible units) exits 2 naming the file, signal and sample.");
   c->add_option("config", o.config, "identification config (tras-identify/1)")->required();
   c->add_option("--out", o.out, "output directory (default results/identify-<config stem>)");
   c->add_option("--threads", o.threads, "Ceres threads (default: the config's, else 1)");
   c->add_flag("--quiet", o.quiet, "no progress output");
-  c->add_flag("--no-report", o.no_report, "skip report.html and the figures (report.md stays)");
+  c->add_flag("--no-report", o.no_report, "skip report.md/report.html and the figures");
   c->callback([&run] { run = [] { return identify(o); }; });
 }
 

@@ -59,10 +59,11 @@ void addReportCommand(CLI::App& app, std::function<int()>& run) {
       "Write the report of a run directory: figures drawn by gnuplot (scripts and data kept in\n"
       "RUN_DIR/figures/), report.md and a self-contained report.html (figures embedded, no\n"
       "external files) with the inputs, the metrics tables, the comparison with the paper's\n"
-      "tables for a paper scenario and the figures. Recognises `tras simulate` runs (closed or\n"
-      "open loop), `tras tune` runs (history, best parameters, evaluation/, analysis/,\n"
-      "tables.md), `tras analyze --out` folders (Bode with bandwidth and margins) and\n"
-      "identification runs (fits, residuals, static characteristics). Without gnuplot the\n"
+      "tables for a paper scenario and the figures. The run's kind comes from its\n"
+      "manifest.json (tras-run/1): `tras simulate` runs (closed or open loop), `tras tune`\n"
+      "runs (history, best parameters, evaluation/, analysis/, tables.json), `tras analyze\n"
+      "--out` folders (Bode with bandwidth and margins), identification runs (fits,\n"
+      "residuals, static characteristics) and `tras compare` folders. Without gnuplot the\n"
       "report says so and still has every table.");
   c->add_option("RUN_DIR", o.dir, "run directory (e.g. results/paper-step__dilqrc_paper)")
       ->required();

@@ -13,7 +13,8 @@
 #include "config/controller_file.hpp"
 #include "config/scenario.hpp"
 #include "engine/evaluate.hpp"
-#include "engine/run_files.hpp"
+#include "engine/run_record.hpp"
+#include "results/open_loop_run.hpp"
 #include "sim/open_loop.hpp"
 #include "util/error.hpp"
 
@@ -28,31 +29,6 @@ struct Options {
   bool quiet = false;
   bool no_report = false;
 };
-
-struct Range {
-  double min = 1e300, max = -1e300, final_value = 0;
-  void add(double v) {
-    min = std::min(min, v), max = std::max(max, v);
-    final_value = v;
-  }
-};
-
-void writeTraces(const std::string& path, const sim::Trace& tr) {
-  std::ofstream f(path);
-  if (!f) throw InputError(path, "", "cannot write file");
-  f << "t,u_h,u_v,alpha_h,alpha_v,w_h_rpm,w_v_rpm,x1,x2,x3,x4,x5,x6,limits\n";
-  char buf[512];
-  for (std::size_t k = 0; k < tr.t.size(); ++k) {
-    const auto& x = tr.x[k];
-    const auto& y = tr.y[k];
-    std::snprintf(
-        buf, sizeof buf,
-        "%.6f,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%u\n",
-        tr.t[k], tr.u[k][0], tr.u[k][1], y[0], y[1], y[2], y[3], x[0], x[1], x[2], x[3], x[4], x[5],
-        tr.flags[k]);
-    f << buf;
-  }
-}
 
 int simulateClosedLoop(const Options& o, const config::Scenario& s) {
   if (o.controller.empty())
@@ -119,43 +95,20 @@ int simulate(const Options& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const fs::path dir = o.out.empty() ? fs::path("results") / s.name : fs::path(o.out);
-  fs::create_directories(dir / "inputs");
-  writeTraces((dir / "traces.csv").string(), tr);
-  fs::copy_file(s.file, dir / "inputs" / fs::path(s.file).filename(),
-                fs::copy_options::overwrite_existing);
-  fs::copy_file(s.model_file, dir / "inputs" / fs::path(s.model_file).filename(),
-                fs::copy_options::overwrite_existing);
-
-  Range ah, av, wh, wv;
-  for (const auto& y : tr.y) ah.add(y[0]), av.add(y[1]), wh.add(y[2]), wv.add(y[3]);
-  const char* limit_names[4] = {"azimuth end stop", "pitch end stop", "tail rotor speed bound",
-                                "main rotor speed bound"};
-  nlohmann::json j;
-  j["scenario"] = s.name;
-  j["model"] = s.model.kind();
-  j["model_file"] = s.model_file;
-  j["integrator"] = sim::methodName(s.integrator.method);
-  j["substeps"] = s.integrator.substeps;
-  j["Ts"] = s.Ts;
-  j["duration"] = s.duration;
-  j["samples"] = tr.t.size();
-  j["failed"] = tr.failed;
-  if (tr.failed) j["failure"] = tr.failure;
-  auto rj = [](const Range& r) {
-    return nlohmann::json{{"min", r.min}, {"max", r.max}, {"final", r.final_value}};
-  };
-  j["alpha_h_rad"] = rj(ah), j["alpha_v_rad"] = rj(av);
-  j["w_h_rpm"] = rj(wh), j["w_v_rpm"] = rj(wv);
-  for (int b = 0; b < 4; ++b) j["samples_at_limit"][limit_names[b]] = tr.samples_at_limit[b];
-  j["wall_time_s"] = wall;
-  std::ofstream(dir / "summary.json") << j.dump(2) << "\n";
+  results::OpenLoopSummary sum;
+  sum.scenario = s.name, sum.model = s.model.kind(), sum.model_file = s.model_file;
+  sum.integrator = sim::methodName(s.integrator.method), sum.substeps = s.integrator.substeps;
+  sum.Ts = s.Ts, sum.duration = s.duration, sum.wall_time_s = wall;
+  sum = results::writeOpenLoopRun(dir, sum, tr, {{"scenario", s.file}, {"model", s.model_file}});
+  const results::Range &ah = sum.alpha_h, &av = sum.alpha_v, &wh = sum.w_h, &wv = sum.w_v;
+  const auto& limit_names = results::kLimitNames;
 
   if (!o.quiet) {
     std::printf("scenario %s: %s model, %s x%d, Ts = %g s, %g s (%zu samples), %.1f ms wall\n",
                 s.name.c_str(), s.model.kind(), sim::methodName(s.integrator.method),
                 s.integrator.substeps, s.Ts, s.duration, tr.t.size(), wall * 1e3);
     std::printf("  %-18s %12s %12s %12s\n", "signal", "min", "max", "final");
-    auto row = [](const char* n, const Range& r) {
+    auto row = [](const char* n, const results::Range& r) {
       std::printf("  %-18s %12.5g %12.5g %12.5g\n", n, r.min, r.max, r.final_value);
     };
     row("alpha_h [rad]", ah), row("alpha_v [rad]", av), row("w_h [rpm]", wh), row("w_v [rpm]", wv);

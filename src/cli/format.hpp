@@ -4,12 +4,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "engine/run_files.hpp"
+#include "results/json_util.hpp"
 
 namespace tras::cli {
 
-using engine::matrixJson;  // JSON helpers live with the run files
-using engine::num;
+using results::matrixJson;  // JSON helpers live with the run files
+using results::num;
 
 /// "name =" followed by one indented line of "%12.6g" entries per row.
 void printMatrix(const char* name, const Eigen::MatrixXd& M);

@@ -6,8 +6,10 @@
 //   evaluation/observer/{fast,slow}/      the tuned DILQRC with fast / slow observer poles
 //   analysis/                             the tuned design: <plane>_freqresp.csv, analysis.json
 //   baselines/<campaign>/run/             the baseline campaigns' own run directories
-//   tables.md, tables.json                Tables 3-7 (ours, simulated | paper, hardware);
-//                                         tables.md also one level up (the latest run's)
+//   tables.json                           Tables 3-7 as data (results/tables.hpp: ours,
+//                                         simulated | paper, hardware)
+//   tables.md                             rendered from that data (also one level up: the
+//                                         latest run's); the manifest gains part "assessment"
 #include <functional>
 #include <string>
 #include <vector>

@@ -10,8 +10,10 @@
 
 #include "config/node.hpp"
 #include "engine/batch.hpp"
-#include "engine/journal.hpp"
-#include "engine/run_files.hpp"
+#include "engine/run_record.hpp"
+#include "results/journal.hpp"
+#include "results/names.hpp"
+#include "results/tuning_files.hpp"
 #include "util/error.hpp"
 #include "util/names.hpp"
 
@@ -75,13 +77,10 @@ struct HistoryRow {
 };
 
 void writeHistory(const fs::path& dir, const std::vector<HistoryRow>& rows) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "phase,iteration,evaluations,batch_best,best_cost\n";
+  std::vector<results::HistoryRow> out;
   for (const auto& r : rows)
-    s << phaseName(r.phase) << ',' << r.iteration << ',' << r.evaluations << ',' << r.batch_best
-      << ',' << r.best << '\n';
-  writeText(dir / "history.csv", s.str());
+    out.push_back({phaseName(r.phase), r.iteration, r.evaluations, r.batch_best, r.best});
+  results::writeHistory(dir / results::file::kHistory, out);
 }
 
 std::vector<double> physical(const config::CampaignFile& c, const PhasePlan& plan,
@@ -269,7 +268,7 @@ std::string inputsHash(const config::CampaignFile& c) {
   for (const auto& s : c.scenarios) add(s.file), add(s.scenario.model_file);
   add(c.controller_file);
   if (c.base.kind == config::ControllerFile::Kind::Dilqrc) add(c.base.dilqrc.design_file);
-  return hex64(fnv1a64(all));
+  return results::hex64(results::fnv1a64(all));
 }
 }  // namespace
 
@@ -283,10 +282,10 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
   const fs::path jpath = dir / "journal.jsonl";
   const std::string hash = inputsHash(c);
 
-  JournalContents old;
+  results::JournalContents old;
   if (o.resume) {
     if (!fs::exists(jpath)) throw InputError(jpath.string(), "", "no journal to resume");
-    old = readJournal(jpath.string());
+    old = results::readJournal(jpath.string());
     if (old.header.value("hash", "") != hash)
       throw InputError(jpath.string(), "hash",
                        "the journal was written for different campaign inputs (the campaign, "
@@ -299,19 +298,15 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
     fs::create_directories(dir);
     writeText(dir / fs::path(c.file).filename(), c.text);
   }
-  std::unique_ptr<JournalWriter> writer;
+  std::unique_ptr<results::JournalWriter> writer;
   if (!o.resume) {
-    writer = std::make_unique<JournalWriter>(jpath.string(), true);
-    writer->write({{"type", "header"},
-                   {"format", "tras-journal/1"},
-                   {"campaign", c.name},
-                   {"file", fs::path(c.file).filename().string()},
-                   {"hash", hash},
-                   {"tuner", c.tuner.name},
-                   {"seed", c.seed},
-                   {"budget", c.budget},
-                   {"mode", c.mode == config::CampaignMode::Joint ? "joint" : "decoupled"}});
+    writer = std::make_unique<results::JournalWriter>(jpath.string(), true);
+    writer->write(results::headerJson(
+        {c.name, fs::path(c.file).filename().string(), hash, c.tuner.name,
+         c.mode == config::CampaignMode::Joint ? "joint" : "decoupled",
+         static_cast<std::uint64_t>(c.seed), static_cast<std::size_t>(c.budget)}));
     writer->flush();
+    writeTuneManifest(dir, c);
   }
 
   const CampaignContext ctx = prepareContext(c);
@@ -327,7 +322,7 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
     replaying = false;
     const std::uintmax_t cut = cursor < old.offsets.size() ? old.offsets[cursor] : old.end;
     fs::resize_file(jpath, cut);
-    writer = std::make_unique<JournalWriter>(jpath.string(), false);
+    writer = std::make_unique<results::JournalWriter>(jpath.string(), false);
   };
 
   for (const PhasePlan& plan : phasePlan(c)) {
@@ -384,6 +379,7 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
                               index,      tuner->best().cost, replayed};
         if (!o.after_batch(rep)) {
           writeHistory(dir, history);
+          writeTuneManifest(dir, c);
           res.tuned = current;
           res.seconds =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
@@ -416,38 +412,29 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
   if (res.tuned.kind == config::ControllerFile::Kind::Dilqrc)
     res.tuned.dilqrc.design.name = "best_design";
   writeControllerFile(res.tuned, (dir / "best_controller.yaml").string());
-  json best = {{"campaign", c.name},
-               {"hash", hash},
-               {"tuner", c.tuner.name},
-               {"seed", c.seed},
-               {"controller", "best_controller.yaml"}};
-  json phases = json::array(), all = json::object();
+  results::BestRecord best{c.name,
+                           hash,
+                           c.tuner.name,
+                           results::file::kBestController,
+                           static_cast<std::uint64_t>(c.seed),
+                           {},
+                           {}};
   for (const auto& p : res.phases) {
-    json params = json::object();
-    for (std::size_t k = 0; k < p.values.size(); ++k) {
-      params[p.names[k]] = p.values[k];
-      all[p.names[k]] = p.values[k];
-    }
-    phases.push_back({{"phase", phaseName(p.phase)},
-                      {"parameters", params},
-                      {"x", p.x},
-                      {"cost", p.cost},
-                      {"evaluations", p.evaluations},
-                      {"iterations", p.iterations}});
+    results::BestPhase bp{phaseName(p.phase), {}, p.x, p.cost, p.evaluations, p.iterations};
+    for (std::size_t k = 0; k < p.values.size(); ++k) bp.parameters[p.names[k]] = p.values[k];
+    best.phases.push_back(std::move(bp));
   }
-  best["phases"] = phases;
-  best["parameters"] = all;
   // The tuned controller on every scenario, both planes.
   const CandidateScore fin = scoreCandidate(res.tuned, ctx, Phase::Joint);
-  json fs_ = json::array();
+  auto plane = [](const PlaneSummary& s) {
+    return results::ScenarioOutcome::Plane{s.st, s.ov, s.iae};
+  };
   for (std::size_t j = 0; j < fin.scenarios.size(); ++j)
-    fs_.push_back({{"file", fs::path(c.scenarios[j].file).filename().string()},
-                   {"status", statusName(fin.scenarios[j].status)},
-                   {"cost_both_planes", fin.scenarios[j].cost},
-                   {"horizontal", planeJson(fin.scenarios[j].horizontal)},
-                   {"vertical", planeJson(fin.scenarios[j].vertical)}});
-  best["tuned_on_scenarios"] = fs_;
-  writeText(dir / "best.json", best.dump(2) + "\n");
+    best.tuned_on_scenarios.push_back({fs::path(c.scenarios[j].file).filename().string(),
+                                       statusName(fin.scenarios[j].status), fin.scenarios[j].cost,
+                                       plane(fin.scenarios[j].horizontal),
+                                       plane(fin.scenarios[j].vertical)});
+  results::writeBest(dir / results::file::kBest, best);
   // ... and its full simulation on each campaign scenario: best/<scenario stem>/.
   {
     config::ControllerFile bc = res.tuned;
@@ -471,6 +458,7 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
       writeClosedLoopRun(dir / "best" / fs::path(s.file).stem(), s.scenario, bc, ev, wall);
     }
   }
+  writeTuneManifest(dir, c);
   res.completed = true;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return res;

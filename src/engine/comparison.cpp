@@ -11,6 +11,9 @@
 #include <sstream>
 
 #include "engine/campaign.hpp"
+#include "engine/run_record.hpp"
+#include "results/names.hpp"
+#include "results/tuning_files.hpp"
 #include "util/error.hpp"
 #include "util/names.hpp"
 
@@ -111,8 +114,6 @@ ComparisonResult compareTuners(const config::CampaignFile& c, const ComparisonOp
   if (o.on_run) o.on_run("", done, total);
 
   fs::create_directories(dir);
-  std::ofstream csv(dir / "table.csv");
-  csv << "tuner,phase,evaluations,median,min,max,seeds\n";
   std::string md = "### Tuner comparison: " + c.name + ", " + std::to_string(o.seeds.size()) +
                    " seeds, budget " + std::to_string(budget) +
                    " evaluations per phase\n\nBest cost (median [min, max] over seeds) after "
@@ -135,14 +136,18 @@ ComparisonResult compareTuners(const config::CampaignFile& c, const ComparisonOp
         char b[96];
         std::snprintf(b, sizeof b, " %.4g [%.4g, %.4g] |", r.median, r.min, r.max);
         md += b;
-        csv << '"' << r.tuner << "\"," << r.phase << ',' << r.evaluations << ',' << r.median << ','
-            << r.min << ',' << r.max << ',' << per[k].size() << "\n";
+        r.seeds = per[k].size();
         res.rows.push_back(r);
       }
       md += "\n";
     }
   }
-  std::ofstream(dir / "table.md") << md;
+  std::vector<results::CompareRow> csv;
+  for (const auto& r : res.rows)
+    csv.push_back({r.tuner, r.phase, r.evaluations, r.median, r.min, r.max, r.seeds});
+  results::writeCompareTable(dir / results::file::kCompareCsv, csv);
+  std::ofstream(dir / results::file::kCompareMd) << md;
+  writeCompareManifest(dir, c);
   res.markdown = md;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;

@@ -37,6 +37,7 @@ struct ComparisonRow {
   std::string tuner, phase;
   std::size_t evaluations = 0;
   double median = 0, min = 0, max = 0;
+  std::size_t seeds = 0;  ///< seeds that reached the checkpoint
 };
 
 struct ComparisonResult {

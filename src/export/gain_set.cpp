@@ -17,6 +17,8 @@
 #include "engine/gains.hpp"
 #include "model/linear.hpp"
 #include "model/trim.hpp"
+#include "results/journal.hpp"
+#include "results/names.hpp"
 #include "runtime/sha256.hpp"
 #include "util/error.hpp"
 
@@ -156,15 +158,11 @@ std::vector<std::string> modelFiles(const std::string& design_file) {
 
 /// The campaign file copy in a run directory, named by the journal header ("" if none).
 fs::path campaignCopy(const fs::path& dir) {
-  std::ifstream in(dir / "journal.jsonl");
-  std::string first;
-  if (!in || !std::getline(in, first)) return {};
-  try {
-    const fs::path copy = dir / nlohmann::json::parse(first).value("file", "");
-    return fs::is_regular_file(copy) ? copy : fs::path();
-  } catch (const nlohmann::json::exception&) {
-    return {};
-  }
+  const fs::path journal = dir / results::file::kJournal;
+  if (!fs::exists(journal)) return {};
+  const std::string j = journal.string();
+  const fs::path copy = dir / results::parseHeader(results::readJournal(j).header, j).file;
+  return fs::is_regular_file(copy) ? copy : fs::path();
 }
 
 /// The campaign's scenario files that can be found. Their paths are relative to where the
@@ -320,7 +318,7 @@ GainSet fromControllerFile(const config::ControllerFile& c, const ExportOptions&
 GainSet fromSource(const std::string& source, const ExportOptions& o) {
   if (!fs::is_directory(source)) return fromControllerFile(config::loadControllerFile(source), o);
   const fs::path dir(source);
-  const fs::path ctrl = dir / "best_controller.yaml";
+  const fs::path ctrl = dir / results::file::kBestController;
   if (!fs::exists(ctrl))
     throw InputError(source, "", "expected a campaign run directory with best_controller.yaml");
   const config::ControllerFile cf = config::loadControllerFile(ctrl.string());
@@ -333,20 +331,13 @@ GainSet fromSource(const std::string& source, const ExportOptions& o) {
   Provenance& p = s.provenance;
   p.run_id = fs::absolute(dir).lexically_normal().filename().string();
   if (p.run_id.empty()) p.run_id = fs::absolute(dir).lexically_normal().parent_path().filename();
-  const fs::path journal = dir / "journal.jsonl";
+  const fs::path journal = dir / results::file::kJournal;
   if (!fs::exists(journal)) return s;
-  std::ifstream in(journal);
-  std::string first;
-  std::getline(in, first);
-  nlohmann::json header;
-  try {
-    header = nlohmann::json::parse(first);
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(journal.string(), "line 1", "expected the journal header (JSON)");
-  }
-  p.campaign = header.value("campaign", "");
-  p.campaign_fnv1a64 = header.value("hash", "");
-  const fs::path copy = dir / header.value("file", "");
+  const results::JournalHeader header =
+      results::parseHeader(results::readJournal(journal.string()).header, journal.string());
+  p.campaign = header.campaign;
+  p.campaign_fnv1a64 = header.hash;
+  const fs::path copy = dir / header.file;
   if (!fs::is_regular_file(copy)) return s;
   p.files.push_back(hashed("campaign", copy.string()));
   std::vector<std::string> models;

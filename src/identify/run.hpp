@@ -1,6 +1,7 @@
 #pragma once
 // One identification run from a config: read and check the data, static and dynamic fits,
-// and the outputs (model.yaml, identification.json, report.md, fit/residual CSVs, inputs/).
+// and the outputs (model.yaml, identification.json, fit/residual CSVs, replay files, inputs/,
+// manifest.json); the report renders identification.json.
 #include <ostream>
 #include <string>
 

@@ -35,80 +35,6 @@ std::string dataUri(const fs::path& file) {
   return std::string("data:") + mime + ";base64," + base64(slurp(file));
 }
 
-std::string trim(const std::string& s) {
-  std::size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-  return s.substr(a, b - a);
-}
-
-bool startsWith(const std::string& s, const std::string& p) {
-  return s.rfind(p, 0) == 0;
-}
-
-/// Table cells of a pipe-table row (outer pipes optional; pipes inside `code` kept).
-std::vector<std::string> cells(const std::string& line) {
-  std::string t = trim(line);
-  if (startsWith(t, "|")) t.erase(0, 1);
-  if (!t.empty() && t.back() == '|' && (t.size() < 2 || t[t.size() - 2] != '\\')) t.pop_back();
-  std::vector<std::string> out;
-  std::string cur;
-  bool code = false;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const char c = t[i];
-    if (c == '\\' && i + 1 < t.size() && t[i + 1] == '|') {
-      cur += '|';
-      ++i;
-    } else if (c == '`') {
-      code = !code;
-      cur += c;
-    } else if (c == '|' && !code) {
-      out.push_back(trim(cur));
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(trim(cur));
-  return out;
-}
-
-bool isSeparatorRow(const std::string& line) {
-  if (line.find('-') == std::string::npos || line.find('|') == std::string::npos) return false;
-  for (const auto& c : cells(line)) {
-    if (c.empty()) return false;
-    for (char ch : c)
-      if (ch != '-' && ch != ':' && ch != ' ') return false;
-  }
-  return true;
-}
-
-int listItem(const std::string& line, bool* ordered) {
-  const std::string t = line.substr(
-      0, line.find_first_not_of(' ') == std::string::npos ? 0 : line.find_first_not_of(' '));
-  const std::size_t ind = t.size();
-  if (ind > 3) return -1;
-  const std::string r = line.substr(ind);
-  if (startsWith(r, "- ") || startsWith(r, "* ") || startsWith(r, "+ ")) {
-    *ordered = false;
-    return static_cast<int>(ind + 2);
-  }
-  std::size_t i = 0;
-  while (i < r.size() && std::isdigit(static_cast<unsigned char>(r[i]))) ++i;
-  if (i > 0 && i + 1 < r.size() && (r[i] == '.' || r[i] == ')') && r[i + 1] == ' ') {
-    *ordered = true;
-    return static_cast<int>(ind + i + 2);
-  }
-  return -1;
-}
-
-std::string cellAlign(const std::string& sep) {
-  const bool l = startsWith(sep, ":"), r = !sep.empty() && sep.back() == ':';
-  if (l && r) return " style=\"text-align:center\"";
-  if (r) return " style=\"text-align:right\"";
-  return "";
-}
-
 /// Right-aligns cells that look numeric.
 bool numeric(const std::string& s) {
   if (s.empty()) return false;
@@ -269,140 +195,6 @@ std::string inlineHtml(const std::string& s, const std::string& dir) {
   return o;
 }
 
-std::string markdownToHtml(const std::string& md, int base_level, const std::string& dir) {
-  std::vector<std::string> lines;
-  {
-    std::istringstream in(md);
-    std::string l;
-    while (std::getline(in, l)) {
-      if (!l.empty() && l.back() == '\r') l.pop_back();
-      lines.push_back(l);
-    }
-  }
-  int top = 7;  // the smallest heading level present
-  bool fence = false;
-  for (const auto& l : lines) {
-    if (startsWith(trim(l), "```")) fence = !fence;
-    if (fence || !startsWith(l, "#")) continue;
-    const std::size_t n = l.find_first_not_of('#');
-    if (n != std::string::npos && n <= 6 && l[n] == ' ') top = std::min<int>(top, n);
-  }
-  const int shift = top == 7 ? 0 : base_level - top;
-
-  std::string o, para;
-  auto flush = [&] {
-    if (!trim(para).empty()) o += "<p>" + inlineHtml(trim(para), dir) + "</p>\n";
-    para.clear();
-  };
-  for (std::size_t i = 0; i < lines.size();) {
-    const std::string& l = lines[i];
-    const std::string t = trim(l);
-    if (startsWith(t, "```")) {
-      flush();
-      std::string code;
-      ++i;
-      while (i < lines.size() && !startsWith(trim(lines[i]), "```")) code += lines[i++] + "\n";
-      ++i;
-      o += "<pre><code>" + htmlEscape(code) + "</code></pre>\n";
-      continue;
-    }
-    if (t.empty()) {
-      flush();
-      ++i;
-      continue;
-    }
-    if (startsWith(t, "<!--")) {  // comments (e.g. a generator's marker)
-      flush();
-      while (i < lines.size() && lines[i].find("-->") == std::string::npos) ++i;
-      ++i;
-      continue;
-    }
-    if (startsWith(l, "#")) {
-      const std::size_t n = l.find_first_not_of('#');
-      if (n != std::string::npos && n <= 6 && l[n] == ' ') {
-        flush();
-        const int lev = std::clamp(static_cast<int>(n) + shift, 1, 6);
-        std::string text = trim(l.substr(n));
-        while (!text.empty() && text.back() == '#') text.pop_back();
-        o += "<h" + std::to_string(lev) + ">" + inlineHtml(trim(text), dir) + "</h" +
-             std::to_string(lev) + ">\n";
-        ++i;
-        continue;
-      }
-    }
-    if (t == "---" || t == "***" || t == "___") {
-      flush();
-      o += "<hr>\n";
-      ++i;
-      continue;
-    }
-    if (t.find('|') != std::string::npos && i + 1 < lines.size() && isSeparatorRow(lines[i + 1])) {
-      flush();
-      const auto head = cells(l);
-      const auto seps = cells(lines[i + 1]);
-      o += "<table>\n<thead><tr>";
-      for (std::size_t c = 0; c < head.size(); ++c)
-        o += "<th" + (c < seps.size() ? cellAlign(seps[c]) : std::string()) + ">" +
-             inlineHtml(head[c], dir) + "</th>";
-      o += "</tr></thead>\n<tbody>\n";
-      i += 2;
-      while (i < lines.size() && trim(lines[i]).find('|') != std::string::npos) {
-        const auto row = cells(lines[i++]);
-        o += "<tr>";
-        for (std::size_t c = 0; c < head.size(); ++c) {
-          const std::string v = c < row.size() ? row[c] : "";
-          const std::string al = c < seps.size() ? cellAlign(seps[c]) : "";
-          o += "<td" + (al.empty() && numeric(v) ? std::string(" class=\"num\"") : al) + ">" +
-               inlineHtml(v, dir) + "</td>";
-        }
-        o += "</tr>\n";
-      }
-      o += "</tbody>\n</table>\n";
-      continue;
-    }
-    bool ordered = false;
-    if (listItem(l, &ordered) >= 0) {
-      flush();
-      const bool ord = ordered;
-      o += ord ? "<ol>\n" : "<ul>\n";
-      std::string item;
-      auto endItem = [&] {
-        if (!item.empty()) o += "<li>" + inlineHtml(trim(item), dir) + "</li>\n";
-        item.clear();
-      };
-      while (i < lines.size()) {
-        bool o2 = false;
-        const int start = listItem(lines[i], &o2);
-        if (start >= 0) {
-          endItem();
-          item = lines[i].substr(start);
-        } else if (!trim(lines[i]).empty() &&
-                   std::isspace(static_cast<unsigned char>(lines[i][0]))) {
-          item += " " + trim(lines[i]);
-        } else {
-          break;
-        }
-        ++i;
-      }
-      endItem();
-      o += ord ? "</ol>\n" : "</ul>\n";
-      continue;
-    }
-    if (startsWith(t, ">")) {
-      flush();
-      std::string q;
-      while (i < lines.size() && startsWith(trim(lines[i]), ">"))
-        q += trim(trim(lines[i++]).substr(1)) + " ";
-      o += "<blockquote><p>" + inlineHtml(trim(q), dir) + "</p></blockquote>\n";
-      continue;
-    }
-    para += l + "\n";
-    ++i;
-  }
-  flush();
-  return o;
-}
-
 Document::Block Document::make(Block::Kind kind, int level, const std::string& text) {
   Block b;
   b.kind = kind;
@@ -436,9 +228,6 @@ void Document::figure(const FigureFile& f, const std::string& caption) {
   b.fig = f;
   b.caption = caption;
   blocks_.push_back(b);
-}
-void Document::markdown(const std::string& text, int level) {
-  blocks_.push_back(make(Block::Markdown, level, text));
 }
 void Document::code(const std::string& summary, const std::string& text) {
   Block b = make(Block::Code, 0, text);
@@ -512,11 +301,6 @@ std::string Document::toMarkdown(const std::string& marker) const {
             "[script](" + relative(f.script, dir) + "), [data](" + relative(f.data, dir) + ").\n\n";
         break;
       }
-      case Block::Markdown:
-        o += b.text;
-        if (o.empty() || o.back() != '\n') o += "\n";
-        o += "\n";
-        break;
       case Block::Code:
         o += "<details><summary>" + b.caption + "</summary>\n\n```\n" + b.text;
         if (!b.text.empty() && b.text.back() != '\n') o += "\n";
@@ -600,9 +384,6 @@ std::string Document::toHtml(const std::string& title, const std::string& run_di
              htmlEscape(relative(f.data, run_dir)) + "</code>.</figcaption>\n</figure>\n";
         break;
       }
-      case Block::Markdown:
-        o += "<div class=\"included\">\n" + markdownToHtml(b.text, b.level, run_dir) + "</div>\n";
-        break;
       case Block::Code:
         o += "<details><summary>" + inlineHtml(b.caption, run_dir) + "</summary>\n<pre>" +
              htmlEscape(b.text) + "</pre>\n</details>\n";

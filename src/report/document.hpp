@@ -1,6 +1,7 @@
 #pragma once
 // The report as a list of blocks, rendered once as Markdown (report.md, figures linked) and once
 // as self-contained HTML (report.html: figures embedded as data URIs, no external references).
+// Tables and text come from run data (src/results); nothing Markdown is parsed back.
 #include <string>
 #include <vector>
 
@@ -18,8 +19,6 @@ class Document {
              const std::vector<std::vector<std::string>>& rows, const std::string& caption = "");
   /// A drawn (or, without gnuplot, only scripted) figure; paths relative to the run directory.
   void figure(const FigureFile& f, const std::string& caption);
-  /// A Markdown text included verbatim (in HTML: converted; its headings below `level`).
-  void markdown(const std::string& text, int level);
   /// A file's text, collapsed in HTML.
   void code(const std::string& summary, const std::string& text);
   void note(const std::string& text);
@@ -31,7 +30,7 @@ class Document {
 
  private:
   struct Block {
-    enum Kind { Heading, Paragraph, Bullets, Table, Figure, Markdown, Code, Note } kind = Paragraph;
+    enum Kind { Heading, Paragraph, Bullets, Table, Figure, Code, Note } kind = Paragraph;
     int level = 0;
     std::string text, caption;
     std::vector<std::string> items;
@@ -42,11 +41,9 @@ class Document {
   std::vector<Block> blocks_;
 };
 
-/// Minimal Markdown to HTML (headings, paragraphs, lists, pipe tables, fenced code, quotes,
-/// inline code/bold/italic/links/images); headings are shifted so the first level becomes
-/// `base_level`; local images are embedded from `dir`.
-std::string markdownToHtml(const std::string& md, int base_level, const std::string& dir);
-/// Inline Markdown to HTML (escaped).
+/// The blocks' inline text (`code`, **bold**, *italic*, [link](to), ![image](local)) to HTML,
+/// escaped; local images are embedded from `dir`. Only the report's own text is rendered: no
+/// Markdown file is read back.
 std::string inlineHtml(const std::string& s, const std::string& dir);
 std::string htmlEscape(const std::string& s);
 std::string base64(const std::string& bytes);

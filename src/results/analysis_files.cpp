@@ -97,7 +97,8 @@ json planeJson(const DesignedPlane& e, const fs::path& csv) {
   p["step"] = {{"rise_time", num(a.step.rise_time)}, {"settling_time", num(a.step.settling_time)},
                {"overshoot", num(a.step.overshoot)}, {"peak", num(a.step.peak)},
                {"peak_time", num(a.step.peak_time)}, {"final_value", num(a.step.final_value)}};
-  p["paper"] = {{"bandwidth", pv.bw}, {"gain_margin_db", pv.gm_db}, {"phase_margin_deg", pv.pm_deg}};
+  p["paper"] = {
+      {"bandwidth", pv.bw}, {"gain_margin_db", pv.gm_db}, {"phase_margin_deg", pv.pm_deg}};
   p["frequency_response_csv"] = csv.string();
   return p;
 }
@@ -138,12 +139,14 @@ std::optional<AnalysisRecord> readAnalysis(const fs::path& dir) {
     const json& m = pj["margins"];
     const json& pp = pj["paper"];
     // JSON null stands for an infinite margin (no crossing)
-    r.planes.push_back(
-        {key,
-         {number(pj, "bandwidth"), numberOr(m, "gain_margin_db", inf), number(m, "gm_frequency"),
-          numberOr(m, "phase_margin_deg", inf), number(m, "pm_frequency"),
-          {number(pp, "bandwidth"), number(pp, "gain_margin_db"),
-           number(pp, "phase_margin_deg")}}});
+    r.planes.push_back({key,
+                        {number(pj, "bandwidth"),
+                         numberOr(m, "gain_margin_db", inf),
+                         number(m, "gm_frequency"),
+                         numberOr(m, "phase_margin_deg", inf),
+                         number(m, "pm_frequency"),
+                         {number(pp, "bandwidth"), number(pp, "gain_margin_db"),
+                          number(pp, "phase_margin_deg")}}});
   }
   return r;
 }

@@ -13,7 +13,7 @@ using nlohmann::json;
 
 namespace {
 json staticJson(const StaticFitRecord& f) {
-  json e{{"name", f.name}, {"degree", f.degree},        {"coefficients", f.coefficients},
+  json e{{"name", f.name}, {"degree", f.degree},       {"coefficients", f.coefficients},
          {"rms", f.rms},   {"max_error", f.max_error}, {"monotone", f.monotone}};
   if (!f.paper_equation.empty())
     e["paper"] = {{"equation", f.paper_equation},
@@ -67,9 +67,8 @@ json dynamicJson(const DynamicRecord& d) {
   jd["segments"] = d.segments;
   jd["segment_s"] = d.segment_s;
   jd["estimation_file"] = d.estimation_file;
-  jd["samples"] = {{"estimation", d.samples_estimation},
-                   {"validation", d.samples_validation},
-                   {"Ts", d.Ts}};
+  jd["samples"] = {
+      {"estimation", d.samples_estimation}, {"validation", d.samples_validation}, {"Ts", d.Ts}};
   json jf = json::object();
   for (const auto& f : d.fit) {
     jf[f.output] = {{"estimation_pct", f.estimation_pct},

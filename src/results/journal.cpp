@@ -77,8 +77,8 @@ JournalHeader parseHeader(const nlohmann::json& j, const std::string& path) {
     h.seed = j.at("seed").get<std::uint64_t>();
     h.budget = j.at("budget").get<std::size_t>();
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(path, "line 1", std::string("expected the journal header's fields (") +
-                                         e.what() + ")");
+    throw InputError(path, "line 1",
+                     std::string("expected the journal header's fields (") + e.what() + ")");
   }
   return h;
 }

@@ -29,10 +29,10 @@ struct Manifest {
   std::string format;  ///< "tras-run/1"
   RunKind kind = RunKind::SimulateClosedLoop;
   std::string tool_version, created_utc;  ///< "tras-workbench 0.1.0", "2026-01-01T00:00:00Z"
-  std::string name;  ///< scenario, campaign, design or identification name
-  std::string controller_kind;  ///< closed loop: "dilqrc" | "ccpidc"
-  std::string campaign_copy;    ///< tune: the campaign file's copy (relative)
-  std::vector<std::string> parts;  ///< what else the run holds: "assessment", "analysis"
+  std::string name;                       ///< scenario, campaign, design or identification name
+  std::string controller_kind;            ///< closed loop: "dilqrc" | "ccpidc"
+  std::string campaign_copy;              ///< tune: the campaign file's copy (relative)
+  std::vector<std::string> parts;         ///< what else the run holds: "assessment", "analysis"
   std::vector<InputFile> inputs;
   std::vector<std::string> files;  ///< written files, relative, sorted (not reports, figures)
   std::vector<std::string> runs;   ///< nested run directories (each with its own manifest)

@@ -28,11 +28,11 @@ inline constexpr const char* kBestController = "best_controller.yaml";
 inline constexpr const char* kBestDesign = "best_design.yaml";
 inline constexpr const char* kBestRuns = "best";  ///< best/<scenario stem>/ closed-loop runs
 inline constexpr const char* kAnalysis = "analysis.json";
-inline constexpr const char* kAnalysisDir = "analysis";      ///< a tune run's design analysis
+inline constexpr const char* kAnalysisDir = "analysis";          ///< a tune run's design analysis
 inline constexpr const char* kFreqRespSuffix = "_freqresp.csv";  ///< <plane>_freqresp.csv
-inline constexpr const char* kEvaluation = "evaluation";     ///< evaluation/<scenario>/<label>/
-inline constexpr const char* kObserver = "observer";         ///< evaluation/observer/{fast,slow}
-inline constexpr const char* kBaselines = "baselines";       ///< baselines/<campaign>/run/
+inline constexpr const char* kEvaluation = "evaluation";         ///< evaluation/<scenario>/<label>/
+inline constexpr const char* kObserver = "observer";    ///< evaluation/observer/{fast,slow}
+inline constexpr const char* kBaselines = "baselines";  ///< baselines/<campaign>/run/
 inline constexpr const char* kTablesJson = "tables.json";
 inline constexpr const char* kTablesMd = "tables.md";
 inline constexpr const char* kIdentification = "identification.json";
@@ -54,19 +54,19 @@ inline constexpr const char* kFigures = "figures";
 /// measured outputs, plant states, u (unsaturated, saturated, at the plant), observer states,
 /// integrator states, active-limit bits.
 inline constexpr std::array<std::string_view, 30> kClosedLoopTraceColumns = {
-    "t",         "r_h",       "r_v",       "alpha_h",   "alpha_v", "alpha_h_meas",
-    "alpha_v_meas", "w_h_rpm", "w_v_rpm",  "x1",        "x2",      "x3",
-    "x4",        "x5",        "x6",        "u_h",       "u_v",     "u_h_sat",
-    "u_v_sat",   "u_h_plant", "u_v_plant", "xhat1",     "xhat2",   "xhat3",
-    "xhat4",     "xhat5",     "xhat6",     "xa_h",      "xa_v",    "limits"};
+    "t",       "r_h",     "r_v",   "alpha_h", "alpha_v", "alpha_h_meas", "alpha_v_meas",
+    "w_h_rpm", "w_v_rpm", "x1",    "x2",      "x3",      "x4",           "x5",
+    "x6",      "u_h",     "u_v",   "u_h_sat", "u_v_sat", "u_h_plant",    "u_v_plant",
+    "xhat1",   "xhat2",   "xhat3", "xhat4",   "xhat5",   "xhat6",        "xa_h",
+    "xa_v",    "limits"};
 /// traces.csv of an open-loop run.
 inline constexpr std::array<std::string_view, 14> kOpenLoopTraceColumns = {
     "t",  "u_h", "u_v", "alpha_h", "alpha_v", "w_h_rpm", "w_v_rpm",
     "x1", "x2",  "x3",  "x4",      "x5",      "x6",      "limits"};
 /// metrics.csv: one row per plane.
 inline constexpr std::array<std::string_view, 12> kMetricsCsvColumns = {
-    "plane", "rise_time_s", "settling_time_s", "overshoot_pct", "iae", "ise",
-    "itae",  "iac",         "tv",              "u_max",         "sat_fraction", "settled"};
+    "plane", "rise_time_s", "settling_time_s", "overshoot_pct", "iae",    "ise", "itae",
+    "iac",   "tv",          "u_max",           "sat_fraction",  "settled"};
 /// history.csv: the best cost per tuner iteration.
 inline constexpr std::array<std::string_view, 5> kHistoryColumns = {
     "phase", "iteration", "evaluations", "batch_best", "best_cost"};

@@ -54,7 +54,8 @@ OpenLoopSummary writeOpenLoopRun(const fs::path& dir, OpenLoopSummary s, const s
                                  const std::vector<std::pair<std::string, std::string>>& inputs) {
   fs::create_directories(dir / file::kInputs);
   writeOpenLoopTraces(dir / file::kTraces, tr);
-  for (const auto& y : tr.y) s.alpha_h.add(y[0]), s.alpha_v.add(y[1]), s.w_h.add(y[2]), s.w_v.add(y[3]);
+  for (const auto& y : tr.y)
+    s.alpha_h.add(y[0]), s.alpha_v.add(y[1]), s.w_h.add(y[2]), s.w_v.add(y[3]);
   s.samples = tr.t.size();
   s.failed = tr.failed;
   s.failure = tr.failure;
@@ -104,7 +105,8 @@ OpenLoopSummary readOpenLoopSummary(const fs::path& dir) {
     for (int b = 0; b < 4; ++b)
       s.samples_at_limit[b] = j.at("samples_at_limit").at(kLimitNames[b]).get<int>();
   } catch (const json::exception& e) {
-    throw InputError(f, "", std::string("expected the open-loop summary's keys (") + e.what() + ")");
+    throw InputError(f, "",
+                     std::string("expected the open-loop summary's keys (") + e.what() + ")");
   }
   s.alpha_h = rangeFrom(j, f, "alpha_h_rad"), s.alpha_v = rangeFrom(j, f, "alpha_v_rad");
   s.w_h = rangeFrom(j, f, "w_h_rpm"), s.w_v = rangeFrom(j, f, "w_v_rpm");

@@ -45,11 +45,12 @@ TextTable table3Text(const AssessmentTables& t) {
 }
 
 TextTable section7Text(const AssessmentTables& t) {
-  TextTable x{"Section 7 - linear closed loop of the tuned design (ours: loop broken at the plant "
-              "input; paper: their MATLAB estimate)",
-              {"plane", "bandwidth [rad/s]", "paper", "GM [dB]", "paper", "PM [deg]", "paper"},
-              {false, true, true, true, true, true, true},
-              {}};
+  TextTable x{
+      "Section 7 - linear closed loop of the tuned design (ours: loop broken at the plant "
+      "input; paper: their MATLAB estimate)",
+      {"plane", "bandwidth [rad/s]", "paper", "GM [dB]", "paper", "PM [deg]", "paper"},
+      {false, true, true, true, true, true, true},
+      {}};
   for (const auto& r : t.section7)
     x.rows.push_back({r.plane, fmt(r.bandwidth, 3), fmt(r.paper_bandwidth), fmt(r.gm_db),
                       fmt(r.paper_gm_db, 0), fmt(r.pm_deg, 1), fmt(r.paper_pm_deg, 0)});
@@ -126,30 +127,44 @@ std::string tablesMarkdown(const AssessmentTables& t) {
 }
 
 void writeTables(const fs::path& dir, const AssessmentTables& t) {
-  json j = {{"format", kTablesFormat}, {"campaign", t.campaign}, {"label", t.label},
-            {"notes", t.notes}};
+  json j = {
+      {"format", kTablesFormat}, {"campaign", t.campaign}, {"label", t.label}, {"notes", t.notes}};
   json t3 = json::array(), s7 = json::array(), tables = json::array(), runs = json::array();
   for (const auto& r : t.table3)
-    t3.push_back({{"plane", r.plane}, {"Q11", r.Q11}, {"R", r.R}, {"K", json::array({r.K})},
-                  {"Ke", r.Ke}, {"paper_Q11", num(r.paper_Q11)}, {"paper_R", num(r.paper_R)}});
+    t3.push_back({{"plane", r.plane},
+                  {"Q11", r.Q11},
+                  {"R", r.R},
+                  {"K", json::array({r.K})},
+                  {"Ke", r.Ke},
+                  {"paper_Q11", num(r.paper_Q11)},
+                  {"paper_R", num(r.paper_R)}});
   for (const auto& r : t.section7)
-    s7.push_back({{"plane", r.plane}, {"bandwidth", num(r.bandwidth)},
-                  {"paper_bandwidth", num(r.paper_bandwidth)}, {"gm_db", num(r.gm_db)},
-                  {"paper_gm_db", num(r.paper_gm_db)}, {"pm_deg", num(r.pm_deg)},
+    s7.push_back({{"plane", r.plane},
+                  {"bandwidth", num(r.bandwidth)},
+                  {"paper_bandwidth", num(r.paper_bandwidth)},
+                  {"gm_db", num(r.gm_db)},
+                  {"paper_gm_db", num(r.paper_gm_db)},
+                  {"pm_deg", num(r.pm_deg)},
                   {"paper_pm_deg", num(r.paper_pm_deg)}});
   for (const auto& m : t.tables) {
     json rows = json::array();
     for (const auto& r : m.rows) {
-      rows.push_back({{"controller", r.controller}, {"plane", r.plane}, {"failed", r.failed},
-                      {"unsettled", r.unsettled}, {"ours", nums(r.ours)},
+      rows.push_back({{"controller", r.controller},
+                      {"plane", r.plane},
+                      {"failed", r.failed},
+                      {"unsettled", r.unsettled},
+                      {"ours", nums(r.ours)},
                       {"paper", nums(r.paper)}});
       json flat = {{"controller", r.controller}, {"plane", r.plane}, {"scenario", m.scenario}};
       for (std::size_t i = 0; i < m.keys.size(); ++i)
         flat[m.keys[i]] = num(r.ours[i]), flat["paper_" + m.keys[i]] = num(r.paper[i]);
       runs.push_back(flat);
     }
-    tables.push_back({{"title", m.title}, {"scenario", m.scenario},
-                      {"experiment", m.experiment}, {"keys", m.keys}, {"rows", rows}});
+    tables.push_back({{"title", m.title},
+                      {"scenario", m.scenario},
+                      {"experiment", m.experiment},
+                      {"keys", m.keys},
+                      {"rows", rows}});
   }
   j["table3"] = t3, j["section7"] = s7, j["tables"] = tables, j["runs"] = runs;
   writeJsonFile(dir / file::kTablesJson, j);
@@ -175,7 +190,8 @@ AssessmentTables readTables(const fs::path& dir) {
                             number(r, "paper_gm_db"), number(r, "pm_deg"),
                             number(r, "paper_pm_deg")});
     for (const json& m : j.at("tables")) {
-      MetricTable x{m.at("title").get<std::string>(), m.at("scenario").get<std::string>(),
+      MetricTable x{m.at("title").get<std::string>(),
+                    m.at("scenario").get<std::string>(),
                     m.at("experiment").get<std::string>(),
                     m.at("keys").get<std::vector<std::string>>(),
                     {}};

@@ -24,7 +24,7 @@ struct Section7Row {
 struct MetricRow {
   std::string controller, plane;
   bool failed = false;
-  bool unsettled = false;  ///< the run did not settle (ST = run length)
+  bool unsettled = false;           ///< the run did not settle (ST = run length)
   std::vector<double> ours, paper;  ///< per key; NaN where absent
 };
 struct MetricTable {
@@ -34,7 +34,7 @@ struct MetricTable {
 };
 
 struct AssessmentTables {
-  std::string campaign, label;  ///< the campaign's name, the tuned controller's label
+  std::string campaign, label;     ///< the campaign's name, the tuned controller's label
   std::vector<std::string> notes;  ///< how each controller came about
   std::vector<Table3Row> table3;   ///< empty unless the tuned controller is a DILQRC
   std::vector<Section7Row> section7;

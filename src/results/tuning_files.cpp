@@ -72,7 +72,8 @@ BestRecord readBest(const fs::path& file) {
                                       number(s, "cost_both_planes"), planeFrom(s.at("horizontal")),
                                       planeFrom(s.at("vertical"))});
   } catch (const json::exception& e) {
-    throw InputError(file.string(), "", std::string("expected best.json's keys (") + e.what() + ")");
+    throw InputError(file.string(), "",
+                     std::string("expected best.json's keys (") + e.what() + ")");
   }
   return b;
 }

@@ -3,10 +3,10 @@
 // the tuned controller's scores) and history.csv (the best cost per tuner iteration).
 #include <array>
 #include <cstdint>
-#include <string_view>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace tras::results {

@@ -15,7 +15,7 @@
 #include "engine/batch.hpp"
 #include "engine/campaign.hpp"
 #include "engine/comparison.hpp"
-#include "engine/journal.hpp"
+#include "results/journal.hpp"
 #include "util/error.hpp"
 
 namespace fs = std::filesystem;
@@ -168,7 +168,7 @@ TEST(Campaign, ResumeAfterInterruptionEqualsUninterruptedRun) {
   const fs::path j = fs::path(cut.run_dir) / "journal.jsonl";
   auto lines = evalLines(cut.run_dir);
   ASSERT_EQ(lines.size(), 40u);
-  const auto contents = engine::readJournal(j.string());
+  const auto contents = results::readJournal(j.string());
   fs::resize_file(j, contents.offsets[37]);
   std::ofstream(j, std::ios::app) << "{\"type\":\"eval\",\"index\":37,\"pha";
   auto ro = opts("cut");

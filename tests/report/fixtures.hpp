@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "results/manifest.hpp"
+
 namespace tras::report::test {
 namespace fs = std::filesystem;
 
@@ -28,6 +30,22 @@ inline fs::path freshDir(const std::string& name) {
 inline void writeFile(const fs::path& f, const std::string& text) {
   fs::create_directories(f.parent_path());
   std::ofstream(f) << text;
+}
+
+/// The manifest of a synthetic run: `inputs` are files under d (role, relative path), listed
+/// as their own copies.
+inline void writeManifest(const fs::path& d, results::RunKind kind, const std::string& name,
+                          const std::vector<std::pair<std::string, std::string>>& inputs = {},
+                          const std::string& controller_kind = "") {
+  std::vector<results::InputFile> in;
+  for (const auto& [role, rel] : inputs) {
+    in.push_back(results::hashInput(role, (d / rel).string()));
+    in.back().copy = rel;
+  }
+  results::Manifest m = results::newManifest(kind, name, in);
+  m.controller_kind = controller_kind;
+  if (kind == results::RunKind::Tune) m.campaign_copy = name + ".yaml";
+  results::writeManifest(d, m);
 }
 
 /// Closed-loop traces: alpha_h = 0.8 (1 - e^-t/tau), alpha_v = 0.3 (1 - e^-2t/tau),
@@ -68,6 +86,7 @@ inline void writeClosedRun(const fs::path& d, const std::string& scenario,
   // metrics with tau-dependent, recognisable values
   std::ofstream(d / "metrics.json")
       << "{\"scenario\": \"" << scenario << "\", \"controller\": \"" << controller
+      << "\", \"controller_kind\": \"" << kind
       << "\", \"model\": \"inteco\", \"failed\": false, \"failure\": \"\", \"penalty\": 0,"
       << " \"settling_band\": 0.05, \"settling_convention\": \"reference\","
       << " \"horizontal\": {\"rise_time_s\": " << 2.197 * tau
@@ -86,11 +105,14 @@ inline void writeClosedRun(const fs::path& d, const std::string& scenario,
       << 2.197 * tau << "," << 2.996 * tau << ",0," << 0.8 * tau
       << ",0.32,0.8,6.5,1.5,1.5,0.04,1\nvertical," << 1.0985 * tau << "," << 1.498 * tau << ",0,"
       << 0.15 * tau << ",0.02,0.04,3.5,0.9,1.2,0.01,1\n";
+  std::vector<std::pair<std::string, std::string>> in;
   if (inputs) {
     writeFile(d / "inputs" / (controller + ".yaml"),
               "format: tras-controller/1\nname: " + controller + "\ncontroller: " + kind + "\n");
     writeFile(d / "inputs" / "scenario.yaml", "format: tras-scenario/1\nname: " + scenario + "\n");
+    in = {{"controller", "inputs/" + controller + ".yaml"}, {"scenario", "inputs/scenario.yaml"}};
   }
+  writeManifest(d, results::RunKind::SimulateClosedLoop, scenario, in, kind);
 }
 
 /// Frequency response of L(s) = k / (s (s + 1) (s + 2)) and T = L / (1 + L) on 0.01 .. 100 rad/s

@@ -10,6 +10,9 @@
 #include "report/paper.hpp"
 #include "report/report.hpp"
 #include "report/table.hpp"
+#include "results/identification.hpp"
+#include "results/tables.hpp"
+#include "results/tuning_files.hpp"
 #include "tests/report/fixtures.hpp"
 #include "tests/report/images.hpp"
 #include "util/error.hpp"
@@ -194,6 +197,7 @@ TEST(Report, MarksReadOffAFrequencyResponseMatchTheAnalyticLoop) {
 
   // In a report without analysis.json the same numbers are in the table and on the figure.
   writeFreqResp(d / "vertical_freqresp.csv", 1.0);  // k = 1: GM = 20 log10 6
+  writeManifest(d, results::RunKind::Analyze, "marks");
   ReportOptions o;
   o.figures = false;
   const ReportResult r = writeReport(d.string(), o);
@@ -206,7 +210,7 @@ TEST(Report, MarksReadOffAFrequencyResponseMatchTheAnalyticLoop) {
   EXPECT_NE(md.find("| 15.56 at 1.41 rad/s |"), std::string::npos) << md;  // 20 log10 6
 }
 
-TEST(Report, CampaignRunOverlaysControllersTunersAndIncludesTheTables) {
+TEST(Report, CampaignRunOverlaysControllersTunersAndRendersTheTables) {
   const bool gp = haveGnuplot();
   const fs::path d = freshDir("campaign") / "paper_pso" / "r1";
   fs::create_directories(d);
@@ -224,14 +228,28 @@ TEST(Report, CampaignRunOverlaysControllersTunersAndIncludesTheTables) {
         h2 << ph << "," << i << "," << 20 * i << ",9," << 2.5 + 2.0 / i << "\n";
       }
   }
-  writeFile(
-      d / "journal.jsonl",
-      "{\"type\":\"header\",\"campaign\":\"paper_pso\"}\n{\"type\":\"eval\",\"status\":\"ok\"}\n"
-      "{\"type\":\"eval\",\"status\":\"failed\"}\n");
-  writeFile(d / "best.json",
-            "{\"campaign\":\"paper_pso\",\"phases\":[{\"phase\":\"horizontal\",\"cost\":3.025,"
-            "\"parameters\":{\"horizontal.Q11\":538.933,\"horizontal.R\":0.94}}]}\n");
-  writeFile(d / "tables.md", "## Table 4 (lead)\n\n| a | b |\n|---|---:|\n| x | 1.25 |\n");
+  writeFile(d / "journal.jsonl",
+            "{\"type\":\"header\",\"format\":\"tras-journal/1\",\"campaign\":\"paper_pso\","
+            "\"file\":\"paper_pso.yaml\",\"hash\":\"0123456789abcdef\",\"tuner\":\"pso\","
+            "\"seed\":1,\"budget\":100,\"mode\":\"decoupled\"}\n"
+            "{\"type\":\"eval\",\"status\":\"ok\"}\n{\"type\":\"eval\",\"status\":\"failed\"}\n");
+  results::BestRecord best{"paper_pso", "0123456789abcdef", "pso", "best_controller.yaml", 1, {},
+                           {}};
+  best.phases.push_back({"horizontal",
+                         {{"horizontal.Q11", 538.933}, {"horizontal.R", 0.94}},
+                         {0.1, 0.2},
+                         3.025,
+                         2000,
+                         40});
+  results::writeBest(d / "best.json", best);
+  results::AssessmentTables tables{"paper_pso", "DILQRC", {"DILQRC: tuned by this campaign"},
+                                   {},          {},       {}};
+  tables.tables.push_back({"Table 4 (lead)",
+                           "paper_step",
+                           "step",
+                           {"rt"},
+                           {{"DILQRC", "horizontal", false, false, {1.25}, {1.22}}}});
+  results::writeTables(d, tables);
   writeClosedRun(d / "evaluation" / "paper_step" / "ccpidc_tuned", "paper-step", "ccpidc_tuned",
                  "ccpidc", 2.0, false);
   writeClosedRun(d / "evaluation" / "paper_step" / "dilqrc_tuned", "paper-step", "dilqrc_tuned",
@@ -249,11 +267,20 @@ TEST(Report, CampaignRunOverlaysControllersTunersAndIncludesTheTables) {
             "\"phase_margin_deg\":32.6,\"pm_frequency\":0.7494},\"paper\":{\"bandwidth\":1.43,"
             "\"gain_margin_db\":14,\"phase_margin_deg\":175}}}}\n");
 
+  writeManifest(d, results::RunKind::Tune, "paper_pso");
+
   const ReportResult r = writeReport(d.string());
   EXPECT_EQ(r.kinds, (std::vector<std::string>{"campaign", "analysis"}));
   const std::string md = slurp(d / "report.md");
-  EXPECT_NE(md.find("## Table 4 (lead)\n\n| a | b |\n|---|---:|\n| x | 1.25 |\n"),
-            std::string::npos);
+  // tables.json rendered: the same rows as the tables.md that results renders from it
+  const std::string row = "| DILQRC | horizontal | 1.25 | 1.22 |";
+  EXPECT_NE(results::tablesMarkdown(tables).find(row), std::string::npos);
+  EXPECT_NE(md.find("#### Table 4 (lead)\n\n| controller | plane | RT [s] | paper |\n"
+                    "|---|---|---:|---:|\n" +
+                    row + "\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("- DILQRC: tuned by this campaign\n"), std::string::npos);
   EXPECT_NE(md.find("| failed evaluations | 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| horizontal | horizontal.Q11 | 538.933 | 3.025 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| history | horizontal | 40 | 2000 | 3.025 |"), std::string::npos) << md;
@@ -268,9 +295,10 @@ TEST(Report, CampaignRunOverlaysControllersTunersAndIncludesTheTables) {
       << md;
   // the lead's tables.md replaces the built-in comparison in campaigns
   EXPECT_EQ(md.find("Tables 4 and 5"), std::string::npos);
+  EXPECT_NE(md.find("| campaign file (copy) | `paper_pso.yaml` |"), std::string::npos) << md;
   const std::string html = slurp(d / "report.html");
-  EXPECT_NE(html.find("<h3>Table 4 (lead)</h3>"), std::string::npos);
-  EXPECT_NE(html.find("<td style=\"text-align:right\">1.25</td>"), std::string::npos);
+  EXPECT_NE(html.find("<h4>Table 4 (lead)</h4>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"num\">1.25</td>"), std::string::npos);
   if (!gp) GTEST_SKIP() << "gnuplot is not installed: figures not checked";
 
   // Fig. 2: both histories overlaid per phase
@@ -308,9 +336,8 @@ TEST(Report, CampaignRunOverlaysControllersTunersAndIncludesTheTables) {
     EXPECT_TRUE(figure(r, fig)) << fig;
 }
 
-TEST(Report, IdentificationRunMovesItsReportAndShowsFitsAndResiduals) {
+TEST(Report, IdentificationRunRendersItsRecordAndShowsFitsAndResiduals) {
   const fs::path d = freshDir("identify");
-  writeFile(d / "report.md", "# Identification of inteco\n\nresult: **good**\n");
   {
     std::ofstream f(d / "fit_estimation.csv");
     f << "t,alpha_h_meas,alpha_h_sim,alpha_h_res,w_v_rpm_meas,w_v_rpm_sim,w_v_rpm_res\n";
@@ -321,29 +348,43 @@ TEST(Report, IdentificationRunMovesItsReportAndShowsFitsAndResiduals) {
     }
   }
   writeFile(d / "static_fit.csv",
-            "characteristic,x,measured,fitted\nmain_thrust,0,0,0.01\nmain_thrust,1000,1,0.99\n"
-            "main_thrust,2000,4,4.02\ntail_thrust,0,0,0\ntail_thrust,1000,2,2.1\n");
-  writeFile(d / "identification.json",
-            "{\"model\":\"inteco\",\"cost\":{\"initial\":12.5,\"final\":0.25}}");
+            "characteristic,x,measured,fitted,paper\nmain_thrust,0,0,0.01,\n"
+            "main_thrust,1000,1,0.99,\nmain_thrust,2000,4,4.02,\ntail_thrust,0,0,0,\n"
+            "tail_thrust,1000,2,2.1,\n");
+  results::IdentificationRecord rec;
+  rec.config = "synthetic.yaml", rec.name = "synthetic", rec.description = "result: **good**";
+  rec.base_model = "inteco.yaml", rec.model_file = "model.yaml";
+  rec.has_static = true, rec.static_degree = 2, rec.static_loss = "cauchy";
+  rec.static_fits.push_back(
+      {"main speed_to_thrust", 2, {1e-6, 0, 0}, 0.25, 0.5, true, "Eq. 9", {2e-6, 0, 0}, 0.75, 1.5});
+  results::DynamicRecord dyn;
+  dyn.estimates.push_back({"J_v", "kg m^2", 0.03, 0.0275, 1e-4, 0.01, 0.1});
+  dyn.cost_initial = 12.5, dyn.cost_final = 0.25, dyn.delay_samples = 1;
+  dyn.fit.push_back({"alpha_h", 97.5, 96.25, std::nan(""), std::nan("")});
+  rec.dynamic = dyn;
+  results::writeIdentification(d, rec);
+  writeManifest(d, results::RunKind::Identify, "synthetic");
   ReportOptions o;
   o.svg = false;
   const ReportResult r = writeReport(d.string(), o);
   EXPECT_EQ(r.kinds, std::vector<std::string>{"identification"});
-  EXPECT_TRUE(fs::exists(d / "identification.md"));
-  EXPECT_EQ(slurp(d / "identification.md"), "# Identification of inteco\n\nresult: **good**\n");
   EXPECT_TRUE(isGeneratedReport((d / "report.md").string()));
   const std::string md = slurp(d / "report.md");
   EXPECT_NE(md.find("result: **good**"), std::string::npos);
-  EXPECT_NE(md.find("| `cost.final` | 0.25 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("cost 12.5 → 0.25"), std::string::npos) << md;
+  EXPECT_NE(md.find("| J_v | kg m^2 | 0.03 | 0.0275 | 0.0001 | 0.364 % |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| alpha_h | 97.5 | — | 96.25 | — |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| main speed_to_thrust | 0.25 | 0.5 | yes | Eq. 9 | 0.75 | 1.5 |"),
+            std::string::npos)
+      << md;
   // RMS residual of alpha_h: 0.01 exactly; of w_v: 5
   EXPECT_NE(md.find("| α_h | rad | 0.01 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| ω_v | rpm | 5 |"), std::string::npos) << md;
   EXPECT_NE(md.find("`fit_validation.csv` is missing"), std::string::npos);
   EXPECT_NE(md.find("| main_thrust | 3 | 0.01414 |"), std::string::npos) << md;  // sqrt(6e-4/3)
-  // a second run keeps identification.md and rewrites its own report.md
-  writeReport(d.string(), o);
-  EXPECT_EQ(slurp(d / "identification.md"), "# Identification of inteco\n\nresult: **good**\n");
-  EXPECT_FALSE(fs::exists(d / "report-previous.md"));
+  const std::string html = slurp(d / "report.html");
+  EXPECT_NE(html.find("result: <strong>good</strong>"), std::string::npos);
   if (!haveGnuplot()) GTEST_SKIP() << "gnuplot is not installed: figures not checked";
   const auto fit = readDat(d / "figures" / "fit_estimation.dat");
   const Block* res = findBlock(fit, 4, "residual");  // panel 4: w_v residual
@@ -364,14 +405,21 @@ TEST(Report, OpenLoopRun) {
       f << 0.1 * k << ",0.1,0.3," << 0.01 * k << ",0.2,-500," << 10 * k << ",0,0,0,0,0,0,0\n";
   }
   writeFile(d / "summary.json",
-            "{\"scenario\":\"openloop-default\",\"model\":\"inteco\",\"alpha_h_rad\":{\"min\":0,"
-            "\"max\":1,\"final\":1},\"samples_at_limit\":{\"pitch end stop\":3}}");
+            "{\"scenario\":\"openloop-default\",\"model\":\"inteco\",\"model_file\":\"m.yaml\","
+            "\"integrator\":\"rk4\",\"substeps\":1,\"Ts\":0.1,\"duration\":10,\"samples\":101,"
+            "\"failed\":false,\"alpha_h_rad\":{\"min\":0,\"max\":1,\"final\":1},"
+            "\"alpha_v_rad\":{\"min\":0.2,\"max\":0.2,\"final\":0.2},\"w_h_rpm\":{\"min\":-500,"
+            "\"max\":-500,\"final\":-500},\"w_v_rpm\":{\"min\":0,\"max\":1000,\"final\":1000},"
+            "\"samples_at_limit\":{\"azimuth end stop\":0,\"pitch end stop\":3,"
+            "\"tail rotor speed bound\":0,\"main rotor speed bound\":0}}");
+  writeManifest(d, results::RunKind::SimulateOpenLoop, "openloop-default");
   ReportOptions o;
   o.svg = false;
   const ReportResult r = writeReport(d.string(), o);
   EXPECT_EQ(r.kinds, std::vector<std::string>{"open-loop"});
   const std::string md = slurp(d / "report.md");
   EXPECT_NE(md.find("| pitch end stop | 3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| ω_v [rpm] | 0 | 1000 | 1000 |"), std::string::npos) << md;
   EXPECT_NE(md.find("no `inputs/` folder"), std::string::npos);
   if (!haveGnuplot()) return;
   const auto b = readDat(d / "figures" / "openloop.dat");
@@ -389,24 +437,24 @@ TEST(Report, NotARunDirectoryIsAnInputError) {
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("traces.csv"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("manifest.json"), std::string::npos);
   }
   EXPECT_FALSE(fs::exists(d / "report.md"));
 }
 
-TEST(Report, MarkdownToHtml) {
-  const std::string h = markdownToHtml(
-      "# Title\n\nSome `a|b` and **bold** <x>.\n\n| col | n |\n|:---|---:|\n| a | 1.5 |\n| `p|q` | "
-      "2 |\n\n"
-      "- one\n- two\n  cont.\n\n```\nx < y\n```\n",
-      3, "");
-  EXPECT_NE(h.find("<h3>Title</h3>"), std::string::npos) << h;
-  EXPECT_NE(h.find("<code>a|b</code> and <strong>bold</strong> &lt;x&gt;."), std::string::npos)
-      << h;
-  EXPECT_NE(h.find("<th style=\"text-align:right\">n</th>"), std::string::npos) << h;
-  EXPECT_NE(h.find("<td style=\"text-align:right\">1.5</td>"), std::string::npos) << h;
+TEST(Report, InlineTextAndTablesToHtml) {
+  EXPECT_EQ(inlineHtml("Some `a|b` and **bold** <x>.", ""),
+            "Some <code>a|b</code> and <strong>bold</strong> &lt;x&gt;.");
+  EXPECT_EQ(inlineHtml("[link](to) *it*", ""), "<a href=\"to\">link</a> <em>it</em>");
+  Document doc;
+  doc.table({"col", "n"}, {{"a", "1.5"}, {"`p|q`", "2"}}, "caption");
+  const std::string h = doc.toHtml("t", "");
+  EXPECT_NE(h.find("<caption>caption</caption>"), std::string::npos) << h;
+  EXPECT_NE(h.find("<td class=\"num\">1.5</td>"), std::string::npos) << h;
   EXPECT_NE(h.find("<td><code>p|q</code></td>"), std::string::npos) << h;
-  EXPECT_NE(h.find("<li>two cont.</li>"), std::string::npos) << h;
-  EXPECT_NE(h.find("<pre><code>x &lt; y\n</code></pre>"), std::string::npos) << h;
+  const std::string md = doc.toMarkdown("<!-- m -->");
+  EXPECT_NE(md.find("| col | n |\n|---|---:|\n| a | 1.5 |\n| `p\\|q` | 2 |\n"), std::string::npos)
+      << md;
   EXPECT_EQ(base64("Man"), "TWFu");
   EXPECT_EQ(base64("Ma"), "TWE=");
   EXPECT_EQ(base64("M"), "TQ==");
