@@ -65,6 +65,7 @@ void writeTuneManifest(const fs::path& dir, const config::CampaignFile& c) {
   for (const auto& [role, path] : campaignInputs(c)) in.push_back(results::hashInput(role, path));
   results::Manifest m = results::newManifest(results::RunKind::Tune, c.name, std::move(in));
   m.campaign_copy = fs::path(c.file).filename().string();
+  m.inputs.front().copy = m.campaign_copy;  // the campaign file, copied next to the journal
   if (results::hasManifest(dir)) {  // a resumed run keeps its parts
     const results::Manifest old = results::readManifest(dir);
     m.parts = old.parts;

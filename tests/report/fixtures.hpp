@@ -91,12 +91,14 @@ inline void writeClosedRun(const fs::path& d, const std::string& scenario,
       << " \"settling_band\": 0.05, \"settling_convention\": \"reference\","
       << " \"horizontal\": {\"rise_time_s\": " << 2.197 * tau
       << ", \"settling_time_s\": " << 2.996 * tau
-      << ", \"overshoot_pct\": 0, \"iae\": " << 0.8 * tau
+      << ", \"overshoot_pct\": 0, \"undershoot_pct\": 0, \"peak\": 0.8, \"peak_time_s\": 10,"
+      << " \"steady_state_error\": 0, \"iae\": " << 0.8 * tau
       << ", \"ise\": 0.32, \"itae\": 0.8, \"iac\": 6.5, \"tv\": 1.5, \"u_max\": 1.5,"
       << " \"sat_fraction\": 0.04, \"settled\": true},"
       << " \"vertical\": {\"rise_time_s\": " << 1.0985 * tau
       << ", \"settling_time_s\": " << 1.498 * tau
-      << ", \"overshoot_pct\": 0, \"iae\": " << 0.15 * tau
+      << ", \"overshoot_pct\": 0, \"undershoot_pct\": 0, \"peak\": 0.3, \"peak_time_s\": 10,"
+      << " \"steady_state_error\": 0, \"iae\": " << 0.15 * tau
       << ", \"ise\": 0.02, \"itae\": 0.04, \"iac\": 3.5, \"tv\": 0.9, \"u_max\": 1.2,"
       << " \"sat_fraction\": 0.01, \"settled\": true}, \"wall_time_s\": 0.01}\n";
   std::ofstream(d / "metrics.csv")
