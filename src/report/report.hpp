@@ -1,7 +1,8 @@
 #pragma once
-// Run reports: inspects a run directory (simulate, analyze, tune, identify), draws its figures
-// with gnuplot (scripts and data kept in RUN_DIR/figures/) and writes report.md and a
-// self-contained report.html (figures embedded, no external references) into it.
+// Run reports: reads a run directory through src/results (its manifest.json names the kind:
+// simulate, tune, analyze, identify, compare), draws its figures with gnuplot (scripts and data
+// kept in RUN_DIR/figures/) and writes report.md and a self-contained report.html (figures
+// embedded, no external references) into it.
 #include <string>
 #include <vector>
 
@@ -24,18 +25,17 @@ struct FigureFile {
 };
 
 struct ReportResult {
-  std::vector<std::string>
-      kinds;  ///< detected: closed-loop, open-loop, campaign, analysis, identification
+  std::vector<std::string> kinds;   ///< closed-loop, open-loop, campaign (+ analysis), analysis,
+                                    ///< identification, comparison
   std::string markdown, html;       ///< report.md and report.html paths
   std::vector<FigureFile> figures;  ///< figures drawn (empty without gnuplot)
   bool gnuplot_found = false;       ///< a usable gnuplot was found
   std::vector<std::string> notes;   ///< missing files, failed figures, what was skipped
 };
 
-/// Writes the report of `run_dir`. A run directory that does not exist or holds no known run
-/// file is an InputError; missing or unreadable parts are notes in the report, not errors.
-/// An identification helper's own report.md (not written by this function) is first moved to
-/// identification.md and included as a section.
+/// Writes the report of `run_dir`. A run directory that does not exist or has no valid
+/// manifest.json is an InputError; missing or unreadable parts are notes in the report, not
+/// errors.
 ReportResult writeReport(const std::string& run_dir, const ReportOptions& options = {});
 
 /// True if `file` (a report.md) was written by writeReport (it carries its marker line).
