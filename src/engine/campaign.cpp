@@ -9,9 +9,11 @@
 #include <sstream>
 
 #include "engine/batch.hpp"
-#include "engine/journal.hpp"
 #include "engine/problem.hpp"
-#include "engine/run_files.hpp"
+#include "engine/run_record.hpp"
+#include "results/journal.hpp"
+#include "results/names.hpp"
+#include "results/tuning_files.hpp"
 #include "util/error.hpp"
 #include "util/names.hpp"
 
@@ -75,13 +77,10 @@ struct HistoryRow {
 };
 
 void writeHistory(const fs::path& dir, const std::vector<HistoryRow>& rows) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "phase,iteration,evaluations,batch_best,best_cost\n";
+  std::vector<results::HistoryRow> out;
   for (const auto& r : rows)
-    s << phaseName(r.phase) << ',' << r.iteration << ',' << r.evaluations << ',' << r.batch_best
-      << ',' << r.best << '\n';
-  writeText(dir / "history.csv", s.str());
+    out.push_back({phaseName(r.phase), r.iteration, r.evaluations, r.batch_best, r.best});
+  results::writeHistory(dir / results::file::kHistory, out);
 }
 
 }  // namespace
@@ -146,7 +145,7 @@ std::string inputsHash(const config::CampaignFile& c) {
   for (const auto& s : c.scenarios) add(s.file), add(s.scenario.model_file);
   add(c.controller_file);
   if (c.base.kind == config::ControllerFile::Kind::Dilqrc) add(c.base.dilqrc.design_file);
-  return hex64(fnv1a64(all));
+  return results::hex64(results::fnv1a64(all));
 }
 }  // namespace
 
@@ -159,13 +158,13 @@ class RunJournal {
  public:
   RunJournal(const fs::path& path, const json& header, bool resume) : path_(path) {
     if (!resume) {
-      writer_ = std::make_unique<JournalWriter>(path_.string(), true);
+      writer_ = std::make_unique<results::JournalWriter>(path_.string(), true);
       writer_->write(header);
       writer_->flush();
       return;
     }
     if (!fs::exists(path_)) throw InputError(path_.string(), "", "no journal to resume");
-    old_ = readJournal(path_.string());
+    old_ = results::readJournal(path_.string());
     const std::string hash = header.value("hash", "");
     if (old_.header.value("hash", "") != hash)
       throw InputError(path_.string(), "hash",
@@ -213,26 +212,21 @@ class RunJournal {
   void cut() {
     replaying_ = false;
     fs::resize_file(path_, cursor_ < old_.offsets.size() ? old_.offsets[cursor_] : old_.end);
-    writer_ = std::make_unique<JournalWriter>(path_.string(), false);
+    writer_ = std::make_unique<results::JournalWriter>(path_.string(), false);
   }
 
   fs::path path_;
-  JournalContents old_;
-  std::unique_ptr<JournalWriter> writer_;
+  results::JournalContents old_;
+  std::unique_ptr<results::JournalWriter> writer_;
   bool replaying_ = false;
   std::size_t cursor_ = 0;  // next journal record to replay
 };
 
 json journalHeader(const config::CampaignFile& c, const std::string& hash) {
-  return {{"type", "header"},
-          {"format", "tras-journal/1"},
-          {"campaign", c.name},
-          {"file", fs::path(c.file).filename().string()},
-          {"hash", hash},
-          {"tuner", c.tuner.name},
-          {"seed", c.seed},
-          {"budget", c.budget},
-          {"mode", c.mode == config::CampaignMode::Joint ? "joint" : "decoupled"}};
+  return results::headerJson({c.name, fs::path(c.file).filename().string(), hash, c.tuner.name,
+                              c.mode == config::CampaignMode::Joint ? "joint" : "decoupled",
+                              static_cast<std::uint64_t>(c.seed),
+                              static_cast<std::size_t>(c.budget)});
 }
 
 /// The run directory (created for a fresh run, with the campaign file's copy).
@@ -242,8 +236,8 @@ fs::path openRunDir(const config::CampaignFile& c, const RunOptions& o) {
   const fs::path dir =
       fs::path(o.results_root) / c.name / (o.run_id.empty() ? util::timestamp() : o.run_id);
   if (!o.resume) {
-    if (fs::exists(dir / "journal.jsonl"))
-      throw InputError((dir / "journal.jsonl").string(), "",
+    if (fs::exists(dir / results::file::kJournal))
+      throw InputError((dir / results::file::kJournal).string(), "",
                        "a run with this id exists; resume it or choose another run id");
     fs::create_directories(dir);
     writeText(dir / fs::path(c.file).filename(), c.text);
@@ -251,49 +245,37 @@ fs::path openRunDir(const config::CampaignFile& c, const RunOptions& o) {
   return dir;
 }
 
-json planeScores(const config::CampaignFile& c, const CandidateScore& s) {
-  json out = json::array();
-  for (std::size_t j = 0; j < s.scenarios.size(); ++j)
-    out.push_back({{"file", fs::path(c.scenarios[j].file).filename().string()},
-                   {"status", statusName(s.scenarios[j].status)},
-                   {"cost_both_planes", s.scenarios[j].cost},
-                   {"horizontal", planeJson(s.scenarios[j].horizontal)},
-                   {"vertical", planeJson(s.scenarios[j].vertical)}});
-  return out;
-}
-
 /// best_controller.yaml (+ best_design.yaml), best.json and best/<scenario>/ of a finished run.
 void writeBestFiles(const config::CampaignFile& c, const fs::path& dir, const std::string& hash,
                     const CampaignResult& res, const ControllerSpec& tuned,
                     const CampaignContext& ctx) {
-  config::writeControllerFile(res.tuned, (dir / "best_controller.yaml").string());
-  json best = {{"campaign", c.name},
-               {"hash", hash},
-               {"tuner", c.tuner.name},
-               {"seed", c.seed},
-               {"controller", "best_controller.yaml"}};
-  json phases = json::array(), all = json::object();
+  config::writeControllerFile(res.tuned, (dir / results::file::kBestController).string());
+  results::BestRecord best{c.name,
+                           hash,
+                           c.tuner.name,
+                           results::file::kBestController,
+                           static_cast<std::uint64_t>(c.seed),
+                           {},
+                           {}};
   for (const auto& p : res.phases) {
-    json params = json::object();
-    for (std::size_t k = 0; k < p.values.size(); ++k) {
-      params[p.names[k]] = p.values[k];
-      all[p.names[k]] = p.values[k];
-    }
-    phases.push_back({{"phase", phaseName(p.phase)},
-                      {"parameters", params},
-                      {"x", p.x},
-                      {"cost", p.cost},
-                      {"evaluations", p.evaluations},
-                      {"iterations", p.iterations}});
+    results::BestPhase bp{phaseName(p.phase), {}, p.x, p.cost, p.evaluations, p.iterations};
+    for (std::size_t k = 0; k < p.values.size(); ++k) bp.parameters[p.names[k]] = p.values[k];
+    best.phases.push_back(std::move(bp));
   }
-  best["phases"] = phases;
-  best["parameters"] = all;
   // The tuned controller on every scenario, both planes.
-  best["tuned_on_scenarios"] = planeScores(c, scoreCandidate(tuned, ctx, Phase::Joint));
-  writeText(dir / "best.json", best.dump(2) + "\n");
+  const CandidateScore fin = scoreCandidate(tuned, ctx, Phase::Joint);
+  auto plane = [](const PlaneSummary& s) {
+    return results::ScenarioOutcome::Plane{s.st, s.ov, s.iae};
+  };
+  for (std::size_t j = 0; j < fin.scenarios.size(); ++j)
+    best.tuned_on_scenarios.push_back({fs::path(c.scenarios[j].file).filename().string(),
+                                       statusName(fin.scenarios[j].status), fin.scenarios[j].cost,
+                                       plane(fin.scenarios[j].horizontal),
+                                       plane(fin.scenarios[j].vertical)});
+  results::writeBest(dir / results::file::kBest, best);
   // ... and its full simulation on each campaign scenario: best/<scenario stem>/.
   config::ControllerFile bc = res.tuned;
-  bc.file = (dir / "best_controller.yaml").string();
+  bc.file = (dir / results::file::kBestController).string();
   if (bc.kind == config::ControllerFile::Kind::Dilqrc)
     bc.dilqrc.design_file = (dir / "best_design.yaml").string();
   std::string why;
@@ -325,7 +307,8 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
   const auto ctx = std::make_shared<const CampaignContext>(prepareContext(c));  // refuses first
   const fs::path dir = openRunDir(c, o);
   const std::string hash = inputsHash(c);
-  RunJournal journal(dir / "journal.jsonl", journalHeader(c, hash), o.resume);
+  RunJournal journal(dir / results::file::kJournal, journalHeader(c, hash), o.resume);
+  if (!o.resume) writeTuneManifest(dir, c);
 
   CampaignResult res;
   res.run_dir = dir.string();
@@ -363,6 +346,7 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
                             index,      tuner->best().cost, replayed};
       if (o.after_batch && !o.after_batch(rep)) {
         writeHistory(dir, history);
+        writeTuneManifest(dir, c);
         res.tuned = withSettings(c.base, current);
         res.seconds = secondsSince(t_start);
         return res;
@@ -394,6 +378,7 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
     d.name = "best_design";
   }
   writeBestFiles(c, dir, hash, res, current, *ctx);
+  writeTuneManifest(dir, c);
   res.completed = true;
   res.seconds = secondsSince(t_start);
   return res;
