@@ -23,6 +23,7 @@ find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)  # PkgConfig::MATIO (v5 and v7.3/HDF5)
+find_package(ZLIB REQUIRED)  # miCOMPRESSED elements of MAT v5 files (src/config/mat_v5.cpp)
 
 # Warnings for the project's own targets (not for dependencies).
 add_library(tras_warnings INTERFACE)

@@ -68,6 +68,17 @@ void writeFitCsv(const std::string& path, const Series& d, const std::array<doub
   }
 }
 
+/// One line per time vector that aligning the signals cut (MAT logs with per-structure time).
+std::vector<std::string> alignmentNotes(const Series& s) {
+  std::vector<std::string> out;
+  for (const auto& c : s.cuts)
+    out.push_back(s.file + ": aligned on the common time range [" + g(s.t.front()) + ", " +
+                  g(s.t.back()) + "] s: '" + c.source + "' (" + g(c.first) + " to " + g(c.last) +
+                  " s) lost " + std::to_string(c.start) + " sample(s) at the start and " +
+                  std::to_string(c.end) + " at the end");
+  return out;
+}
+
 Series window(const Series& s, double from, double to) {
   std::size_t a = 0, b = s.size();
   while (a < s.size() && s.t[a] < from - 1e-9) ++a;
@@ -219,6 +230,7 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
   // ---- Dynamic fit ----------------------------------------------------------------------
   if (c.dynamic) {
     Series all = readSeries(c.estimation.file, c.estimation.mapping, c.read, warnings);
+    std::vector<std::string> aligned = alignmentNotes(all);
     copyIn(c.estimation.file);
     all = window(all, c.estimation.from_s, c.estimation.to_s);
     Series est = all, val;
@@ -230,6 +242,7 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
       requireSamples(val, c.estimation.file, "validation_split", "validation part");
     } else if (c.validation) {
       val = readSeries(c.validation->file, c.validation->mapping, c.read, warnings);
+      for (auto& a : alignmentNotes(val)) aligned.push_back(a);
       val = window(val, c.validation->from_s, c.validation->to_s);
       requireSamples(val, c.validation->file, "validation.range_s", "validation window");
       if (c.validation->file != c.estimation.file) copyIn(c.validation->file);
@@ -241,6 +254,7 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
     }
     requireSamples(est, c.estimation.file, "estimation.range_s", "estimation data");
     for (const auto& w : warnings) log << "warning: " << w << "\n";
+    for (const auto& a : aligned) log << "data: " << a << "\n";
     log << "estimation data: " << est.size() << " samples at Ts = " << est.Ts << " s ("
         << est.size() * est.Ts << " s), " << c.fit.free.size() << " free parameters\n";
     DynamicFitResult r = fitDynamic(params, est, c.fit);
@@ -305,6 +319,7 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
     jd["correlation"] = corr;
     jd["warnings"] = r.warnings;
     jd["data_warnings"] = warnings;
+    jd["data_alignment"] = aligned;
     jd["cost"] = {{"initial", r.initial_cost},
                   {"final", r.cost},
                   {"sigma2", r.sigma2},
@@ -350,6 +365,7 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
     md << "\n";
     for (const auto& x : r.warnings) md << "- **warning:** " << x << "\n";
     for (const auto& x : warnings) md << "- data: " << x << "\n";
+    for (const auto& x : aligned) md << "- data: " << x << "\n";
     md << "\nFit % = 100 (1 − ‖y − ŷ‖ / ‖y − ȳ‖). Estimation: multiple-shooting simulation (each "
           "segment "
           "from its estimated initial state); validation: free run from a data-derived initial "

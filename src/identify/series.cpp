@@ -72,6 +72,7 @@ Series Series::slice(std::size_t begin, std::size_t end) const {
   Series r;
   r.file = file;
   r.Ts = Ts;
+  r.cuts = cuts;
   end = std::min(end, t.size());
   r.t.assign(t.begin() + begin, t.begin() + end);
   for (int i = 0; i < kSignals; ++i)

@@ -33,7 +33,9 @@ inline SignalSource csvColumn(const std::string& name) {
   return s;
 }
 
-/// A mapping from signals (and the time) to their sources in a file.
+/// A mapping from signals (and the time) to their sources in a file. MAT: a structure signal
+/// always comes with its own structure's .time; `time` is the time of plain variables (a vector,
+/// or a structure whose .time is meant) and its scale converts every time vector.
 struct Mapping {
   std::optional<SignalSource> time;  ///< MAT: absent = the .time of the first struct variable
   std::array<std::optional<SignalSource>, kSignals> signals;
@@ -42,12 +44,20 @@ struct Mapping {
 /// present).
 Mapping defaultCsvMapping();
 
+/// Samples cut from one time vector to align the signals on their common time range.
+struct TimeCut {
+  std::string source;                 ///< e.g. "rt_angles.time"
+  std::size_t start = 0, end = 0;     ///< samples cut at the start and at the end
+  double first = 0, last = 0;         ///< the vector's own time range before the cut (s)
+};
+
 /// Uniformly sampled data; absent signals are empty vectors.
 struct Series {
   std::string file;
   double Ts = 0;
   std::vector<double> t;
   std::array<std::vector<double>, kSignals> s;
+  std::vector<TimeCut> cuts;  ///< MAT: what aligning the time vectors cut (empty: nothing)
   bool has(int sig) const { return !s[sig].empty(); }
   std::size_t size() const { return t.size(); }
   /// Samples [begin, end) as a new series.
@@ -66,6 +76,18 @@ Series readSeries(const std::string& file, const Mapping& m, const ReadOptions& 
                   std::vector<std::string>& warnings);
 /// Raw columns (time + signals, unchecked) from a .mat file; used by readSeries.
 Series readMatRaw(const std::string& file, const Mapping& m);
+
+/// Signals that share one time vector (MAT: a structure's .time, or the mapped 't').
+struct TimeGroup {
+  std::string source;  ///< names the time vector in messages and cuts
+  std::vector<double> t;
+  std::vector<int> signals;  ///< indices into Series::s (already filled)
+};
+/// Aligns the groups on their common time range by exact sample matching (tolerance 1e-9 Ts,
+/// Ts the first group's median step); sets s.t, cuts s.s and records s.cuts. Grids that differ
+/// (another Ts, an offset that is not a whole number of samples) are refused, as are signals
+/// whose length differs from their own time vector's.
+void alignTimeGroups(Series& s, const std::vector<TimeGroup>& groups);
 
 /// The data checks: strictly increasing time, uniform sampling (or resampling), finite values,
 /// equal lengths, plausible units. Errors are InputErrors naming file, signal and sample.

@@ -4,7 +4,7 @@ file(GLOB TRAS_identify_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test
 foreach(src ${TRAS_identify_TESTS})
   get_filename_component(name ${src} NAME_WE)
   tras_add_test(identify_${name} ${src})
-  target_link_libraries(identify_${name} PRIVATE tras_identify)
+  target_link_libraries(identify_${name} PRIVATE tras_identify ZLIB::ZLIB)
 endforeach()
 add_executable(identify_make_mat_fixtures make_mat_fixtures.cpp)
 target_link_libraries(identify_make_mat_fixtures PRIVATE PkgConfig::MATIO)
@@ -16,3 +16,7 @@ target_compile_definitions(identify_make_synthetic PRIVATE TRAS_SOURCE_DIR="${PR
 add_dependencies(identify_test_cli_identify tras)
 target_compile_definitions(identify_test_cli_identify PRIVATE TRAS_BINARY="$<TARGET_FILE:tras>")
 target_link_libraries(identify_test_cli_identify PRIVATE nlohmann_json::nlohmann_json)
+# The byte-by-byte MAT v5 fixtures (no matio; run by hand, output committed in fixtures/).
+add_executable(identify_make_mat_v5_fixtures make_mat_v5_fixtures.cpp)
+target_link_libraries(identify_make_mat_v5_fixtures PRIVATE ZLIB::ZLIB)
+target_include_directories(identify_make_mat_v5_fixtures PRIVATE ${PROJECT_SOURCE_DIR})
