@@ -12,6 +12,7 @@ endif()
 
 option(TRAS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRAS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(TRAS_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; tests/fuzz)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -37,6 +38,14 @@ if(TRAS_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(TRAS_BUILD_FUZZERS)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_subdirectory(tests/fuzz)
+  else()
+    message(WARNING "TRAS_BUILD_FUZZERS needs clang (CXX=clang++); no fuzzers built")
+  endif()
 endif()
 
 if(TRAS_BUILD_BENCHMARKS)

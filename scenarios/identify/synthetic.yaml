@@ -22,11 +22,14 @@ data:
   #   estimation:
   #     file: rig_log.mat
   #     mapping:
-  #       t: {var: ScopeData}                        # its .time (default: the first struct mapped)
+  #       t: {var: ScopeData}                        # time of plain vectors (default: the first struct's)
   #       u_h: {var: ScopeData, signal: 1, column: 1}   # ScopeData.signals(1).values(:, 1)
   #       u_v: {var: ScopeData, signal: 1, column: 2}
   #       alpha_h: {var: ScopeData, signal: 2, column: 1}
   #       alpha_v: {var: pitch_deg, scale: 0.017453292519943295}   # a plain vector in degrees
+  #       w_h: {var: rt_speeds, signal: 1}           # another structure: taken with its own .time;
+  #                                                  # all are aligned on the common time range
+  #                                                  # (exact samples; what is cut is reported)
 dynamic:
   free:                             # parameters to estimate, physical bounds (others stay fixed)
     inv_I_h: {min: 1000, max: 200000}
