@@ -61,10 +61,11 @@ bool isNumericType(std::uint32_t t) {
 }
 
 std::string typeName(std::uint32_t t) {
-  static const char* names[] = {"?",       "miINT8",   "miUINT8",  "miINT16",      "miUINT16",
-                                "miINT32", "miUINT32", "miSINGLE", "reserved (8)", "miDOUBLE",
-                                "reserved (10)", "reserved (11)", "miINT64", "miUINT64",
-                                "miMATRIX", "miCOMPRESSED", "miUTF8", "miUTF16", "miUTF32"};
+  static const char* names[] = {
+      "?",        "miINT8",   "miUINT8",      "miINT16",      "miUINT16",      "miINT32",
+      "miUINT32", "miSINGLE", "reserved (8)", "miDOUBLE",     "reserved (10)", "reserved (11)",
+      "miINT64",  "miUINT64", "miMATRIX",     "miCOMPRESSED", "miUTF8",        "miUTF16",
+      "miUTF32"};
   if (t >= 1 && t <= 18) return names[t];
   return "unknown type " + std::to_string(t);
 }
@@ -74,7 +75,9 @@ bool isNumericClass(MatClass c) {
          static_cast<int>(c) <= static_cast<int>(MatClass::UInt64);
 }
 
-std::size_t round8(std::size_t n) { return n + (8 - n % 8) % 8; }
+std::size_t round8(std::size_t n) {
+  return n + (8 - n % 8) % 8;
+}
 
 // A tagged data element: type, data [data, data + size), the next element at `next`.
 struct Elem {
@@ -262,7 +265,10 @@ class Parser {
 
   static std::string dimText(const std::vector<std::size_t>& d) {
     std::string s;
-    for (std::size_t k = 0; k < d.size(); ++k) s += (k ? "x" : "") + std::to_string(d[k]);
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      if (k) s += 'x';
+      s += std::to_string(d[k]);
+    }
     return s;
   }
 
@@ -293,7 +299,7 @@ class Parser {
                  ", but the dimensions " + dimText(h.dims) + " need " + std::to_string(numel) +
                  " elements");
       if (h.complex) return a;  // refused by the caller: no data kept
-      a.real.resize(numel);  // numel <= bytes present (checked above)
+      a.real.resize(numel);     // numel <= bytes present (checked above)
       for (std::size_t i = 0; i < numel; ++i) a.real[i] = number(re.type, re.data + i * es);
       return a;
     }
@@ -305,8 +311,8 @@ class Parser {
         if (es == 0 || e.type == miSINGLE || e.type == miDOUBLE || e.type == miINT64 ||
             e.type == miUINT64)
           fail(e.at, path, "expected character data, got " + typeName(e.type));
-        if (e.size % es != 0 || (es > 1 || e.type != miUTF8 ? e.size / es != numel
-                                                            : e.size < numel))
+        if (e.size % es != 0 ||
+            (es > 1 || e.type != miUTF8 ? e.size / es != numel : e.size < numel))
           fail(e.at, path,
                "the character data holds " + std::to_string(e.size) + " bytes of " +
                    typeName(e.type) + ", but the dimensions " + dimText(h.dims) + " need " +
@@ -376,7 +382,8 @@ class Parser {
         if (a.cls != MatClass::Cell) sub += "." + a.fields[f];
         const Elem el = tag(p, end, sub, "element");
         if (el.type != miMATRIX)
-          fail(el.at, sub, "expected a miMATRIX element, got " + typeName(el.type) + " (wrong tag)");
+          fail(el.at, sub,
+               "expected a miMATRIX element, got " + typeName(el.type) + " (wrong tag)");
         a.items.push_back(matrix(el.data, el.data + el.size, sub, depth + 1));
         p = el.next;
       }
@@ -565,7 +572,10 @@ std::string Array::describe() const {
   if (cls == MatClass::Opaque)
     return "MCOS object of class '" + (class_name.empty() ? std::string("?") : class_name) + "'";
   std::string s;
-  for (std::size_t k = 0; k < dims.size(); ++k) s += (k ? "x" : "") + std::to_string(dims[k]);
+  for (std::size_t k = 0; k < dims.size(); ++k) {
+    if (k) s += 'x';
+    s += std::to_string(dims[k]);
+  }
   s += std::string(" ") + (complex ? "complex " : "") + (logical ? "logical" : className(cls));
   if (cls == MatClass::Object) s += " of class '" + class_name + "'";
   return s;
@@ -614,8 +624,7 @@ MatV5File MatV5File::fromBytes(std::vector<std::uint8_t> bytes, const std::strin
                      "file or another format? save with -v7 or -v6)");
   m.swap_ = be;  // hosts are little-endian (x86, ARM)
   const int version = le ? b[124] | (b[125] << 8) : (b[124] << 8) | b[125];
-  if (version == 0x0200)
-    throw InputError(label, "header", "a MAT v7.3 (HDF5) file, not MAT v5");
+  if (version == 0x0200) throw InputError(label, "header", "a MAT v7.3 (HDF5) file, not MAT v5");
   if (version != 0x0100) {
     char hex[8];
     std::snprintf(hex, sizeof hex, "%04x", version);
@@ -666,8 +675,8 @@ void MatV5File::index() {
       p = e.next;
     } else {
       fileError(label_, p,
-                "expected a variable (miMATRIX or miCOMPRESSED element), got " +
-                    typeName(e.type) + " (wrong tag, or not a MAT v5 file)");
+                "expected a variable (miMATRIX or miCOMPRESSED element), got " + typeName(e.type) +
+                    " (wrong tag, or not a MAT v5 file)");
     }
     vars_.push_back(std::move(v));
   }

@@ -71,10 +71,9 @@ void alignTimeGroups(Series& s, const std::vector<TimeGroup>& groups) {
     if (groups[j].t.front() == from) starter = j;
   auto differ = [&](const TimeGroup& g, const TimeGroup& other, double at, double got) {
     const double Tg = medianStep(g.t), To = medianStep(other.t);
-    const std::string why =
-        std::abs(Tg - To) > tol
-            ? "a different sample time (" + num(Tg) + " s vs " + num(To) + " s)"
-            : "an offset that is not a whole number of samples";
+    const std::string why = std::abs(Tg - To) > tol
+                                ? "a different sample time (" + num(Tg) + " s vs " + num(To) + " s)"
+                                : "an offset that is not a whole number of samples";
     throw InputError(f, "time '" + g.source + "' vs '" + other.source + "'",
                      "the samples do not match (where '" + other.source + "' has t = " + num(at) +
                          " s, '" + g.source + "' has " + num(got) +
@@ -105,7 +104,8 @@ void alignTimeGroups(Series& s, const std::vector<TimeGroup>& groups) {
   for (std::size_t j = 0; j < groups.size(); ++j) {
     const auto& g = groups[j];
     const std::size_t cut_end = g.t.size() - i0[j] - len;
-    if (i0[j] > 0 || cut_end > 0) s.cuts.push_back({g.source, i0[j], cut_end, g.t.front(), g.t.back()});
+    if (i0[j] > 0 || cut_end > 0)
+      s.cuts.push_back({g.source, i0[j], cut_end, g.t.front(), g.t.back()});
     for (int i : g.signals) {
       auto& v = s.s[i];
       v.erase(v.begin() + static_cast<std::ptrdiff_t>(i0[j] + len), v.end());

@@ -75,8 +75,8 @@ Array fromMatio(const matvar_t* v, int depth) {
       for (unsigned f = 0; f < nf; ++f) a.fields.push_back(names && names[f] ? names[f] : "");
       for (std::size_t e = 0; e < n; ++e)
         for (unsigned f = 0; f < nf; ++f)
-          a.items.push_back(fromMatio(
-              Mat_VarGetStructFieldByIndex(const_cast<matvar_t*>(v), f, e), depth + 1));
+          a.items.push_back(
+              fromMatio(Mat_VarGetStructFieldByIndex(const_cast<matvar_t*>(v), f, e), depth + 1));
       break;
     }
     case MAT_C_CELL:
@@ -90,8 +90,10 @@ Array fromMatio(const matvar_t* v, int depth) {
       if (v->data && v->data_size == 1)
         a.text.assign(static_cast<const char*>(v->data), n);
       else if (v->data && v->data_size == 2)
-        for (std::size_t i = 0; i < n; ++i)
-          a.text += static_cast<char>(static_cast<const std::uint16_t*>(v->data)[i] & 0x7f);
+        for (std::size_t i = 0; i < n; ++i) {  // labels only: non-ASCII shown as '?'
+          const std::uint16_t c = static_cast<const std::uint16_t*>(v->data)[i];
+          a.text += c < 0x80 ? static_cast<char>(c) : '?';
+        }
       break;
     case MAT_C_DOUBLE:
     case MAT_C_SINGLE:
@@ -220,8 +222,8 @@ Taken take(Source& r, const std::string& file, const SignalSource& src, const st
   requireStruct(v, file, w);
   const Array* sigs = v.field("signals");
   if (!sigs)
-    throw InputError(file, w, "expected a field 'signals'; the struct has fields: " +
-                                  v.fieldList());
+    throw InputError(file, w,
+                     "expected a field 'signals'; the struct has fields: " + v.fieldList());
   if (!sigs->isStruct())
     throw InputError(file, w + ".signals", "expected a struct array, got " + sigs->describe());
   const std::size_t n = sigs->numel();

@@ -46,9 +46,9 @@ Mapping defaultCsvMapping();
 
 /// Samples cut from one time vector to align the signals on their common time range.
 struct TimeCut {
-  std::string source;                 ///< e.g. "rt_angles.time"
-  std::size_t start = 0, end = 0;     ///< samples cut at the start and at the end
-  double first = 0, last = 0;         ///< the vector's own time range before the cut (s)
+  std::string source;              ///< e.g. "rt_angles.time"
+  std::size_t start = 0, end = 0;  ///< samples cut at the start and at the end
+  double first = 0, last = 0;      ///< the vector's own time range before the cut (s)
 };
 
 /// Uniformly sampled data; absent signals are empty vectors.

@@ -18,7 +18,9 @@ void write(const std::string& path, const std::string& bytes) {
     std::exit(1);
   }
 }
-std::string str(const tras::test::matw::Bytes& b) { return std::string(b.begin(), b.end()); }
+std::string str(const tras::test::matw::Bytes& b) {
+  return std::string(b.begin(), b.end());
+}
 
 }  // namespace
 

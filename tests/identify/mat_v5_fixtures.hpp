@@ -13,7 +13,9 @@ namespace tras::test::matfix {
 
 using namespace tras::test::matw;
 
-inline double timeOf(int j) { return 0.01 * j; }
+inline double timeOf(int j) {
+  return 0.01 * j;
+}
 
 /// Samples j0..j1 (inclusive) of signal s as a column, optionally rounded to single.
 inline std::vector<double> col(int s, int j0, int j1, bool single = false) {
@@ -36,12 +38,9 @@ inline std::vector<double> cat(std::vector<double> a, const std::vector<double>&
 /// One .signals(k) element: the six fields of a Simulink "structure with time" log.
 inline std::vector<Val> signalFields(Val values, int width, const std::string& label,
                                      std::uint32_t text) {
-  return {std::move(values),
-          matrix(1, 1, {static_cast<double>(width)}),
-          chars(label, text),
-          chars("", text),
-          matrix(1, 2, {0, 0}),
-          chars("rig/To Workspace " + label, text)};
+  return {std::move(values),    matrix(1, 1, {static_cast<double>(width)}),
+          chars(label, text),   chars("", text),
+          matrix(1, 2, {0, 0}), chars("rig/To Workspace " + label, text)};
 }
 inline const std::vector<std::string> kSignalFields = {"values", "dimensions", "label",
                                                        "title",  "plotStyle",  "blockName"};
@@ -70,12 +69,12 @@ inline Bytes realLayout() {
   Val inputs = structureWithTime(
       times(1, n), {signalFields(matrix(n, 2, cat(col(0, 1, n), col(1, 1, n))), 2, "u", miUINT16)},
       "rt_inputs", miUINT16);
-  Val angles = structureWithTime(
-      times(0, n),
-      {signalFields(matrix(n + 1, 1, col(2, 0, n, true), kSingle, miSINGLE), 1, "azimuth",
-                    miUINT16),
-       signalFields(matrix(n + 1, 1, col(3, 0, n)), 1, "pitch", miUINT16)},
-      "rt_angles", miUINT16);
+  Val angles =
+      structureWithTime(times(0, n),
+                        {signalFields(matrix(n + 1, 1, col(2, 0, n, true), kSingle, miSINGLE), 1,
+                                      "azimuth", miUINT16),
+                         signalFields(matrix(n + 1, 1, col(3, 0, n)), 1, "pitch", miUINT16)},
+                        "rt_angles", miUINT16);
   Val speeds = structureWithTime(
       times(1, n),
       {signalFields(matrix(n, 1, col(4, 1, n), kInt16, miINT16), 1, "tail rpm", miUINT16),
@@ -86,8 +85,7 @@ inline Bytes realLayout() {
 
 /// One `rig` structure with time (samples 0..49, signals 1x3 of two columns each) and a plain
 /// `pitch_deg` vector: the layout of the matio fixtures, written big-endian or MATLAB-style.
-inline std::vector<std::pair<std::string, Val>> rigVariables(std::uint32_t text,
-                                                              bool compact) {
+inline std::vector<std::pair<std::string, Val>> rigVariables(std::uint32_t text, bool compact) {
   const int n = 49;
   std::vector<std::vector<Val>> sigs;
   const char* labels[] = {"u", "angles", "speeds"};

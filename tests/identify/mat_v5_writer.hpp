@@ -219,9 +219,9 @@ class Writer {
       }
       append(body, element(miINT8, names, false));
       for (std::size_t i = 0; i < v.items.size(); ++i)
-        append(body, matrixElement(v.items[i], l_.name_field_elements
-                                                    ? v.fields[i % v.fields.size()]
-                                                    : std::string()));
+        append(body,
+               matrixElement(v.items[i], l_.name_field_elements ? v.fields[i % v.fields.size()]
+                                                                : std::string()));
     } else if (v.cls == kCell) {
       for (const auto& it : v.items) append(body, matrixElement(it, ""));
     } else {

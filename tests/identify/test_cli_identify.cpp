@@ -89,3 +89,39 @@ TEST(IdentifyCli, BadDataExitsTwoNamingTheFile) {
   EXPECT_NE(msg.find("bad.csv"), std::string::npos) << msg;
   EXPECT_NE(msg.find("time, sample 11"), std::string::npos) << msg;
 }
+
+TEST(IdentifyCli, RealRigLogLayoutLoadsAndTheCutIsPrinted) {
+  // The rig's real-time log layout (rig_real_layout.mat, see mat_v5_fixtures.hpp): three rt_*
+  // structures with time, rt_angles one sample earlier. A short fit, for the data path only.
+  const fs::path dir = fs::temp_directory_path() / "tras_identify_cli_mat";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string fix = std::string(TRAS_SOURCE_DIR) + "/tests/identify/fixtures/";
+  {
+    std::ofstream c(dir / "mat.yaml");
+    c << "format: tras-identify/1\nname: mat\nmodel: " << TRAS_SOURCE_DIR
+      << "/scenarios/models/inteco.yaml\ndata:\n  estimation:\n    file: " << fix
+      << "rig_real_layout.mat\n    mapping:\n"
+         "      u_h: {var: rt_inputs, signal: 1, column: 1}\n"
+         "      u_v: {var: rt_inputs, signal: 1, column: 2}\n"
+         "      alpha_h: {var: rt_angles, signal: 1}\n"
+         "      alpha_v: {var: rt_angles, signal: 2}\n"
+         "      w_h: {var: rt_speeds, signal: 1}\n"
+         "      w_v: {var: rt_speeds, signal: 2}\n"
+         "dynamic:\n  free: {k_fv: {min: 0, max: 1}}\n  outputs: {alpha_v: 1}\n"
+         "  segment_s: 0.1\n  max_iterations: 2\n  covariance: false\n";
+  }
+  const std::string log = (dir / "log.txt").string();
+  ASSERT_EQ(
+      run("identify " + (dir / "mat.yaml").string() + " --out " + (dir / "out").string(), log), 0)
+      << slurp(log);
+  const std::string msg = slurp(log);
+  EXPECT_NE(
+      msg.find("rig_real_layout.mat: aligned on the common time range [0.01, 0.5] s: "
+               "'rt_angles.time' (0 to 0.5 s) lost 1 sample(s) at the start and 0 at the end"),
+      std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("estimation data: 50 samples at Ts = 0.01 s"), std::string::npos) << msg;
+  const auto j = nlohmann::json::parse(slurp((dir / "out" / "identification.json").string()));
+  ASSERT_EQ(j["dynamic"]["data_alignment"].size(), 1u);
+}

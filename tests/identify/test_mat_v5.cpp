@@ -31,8 +31,8 @@ Bytes readBytes(const std::string& path) {
 }
 std::string writeTemp(const std::string& name, const Bytes& b) {
   const fs::path p = fs::temp_directory_path() / ("tras_matv5_" + name);
-  std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(b.data()),
-                                            static_cast<std::streamsize>(b.size()));
+  std::ofstream(p, std::ios::binary)
+      .write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
   return p.string();
 }
 
@@ -166,11 +166,11 @@ TEST(MatV5Reader, MessagesSayWhatIsThere) {
   EXPECT_NE(e.find("To Workspace / To File"), std::string::npos) << e;
   // signals(k) without 'values': the fields that are there.
   Writer wr{Layout{}};
-  Val sigs = tras::test::matw::structure(1, 1, {"data", "label"},
-                                         {tras::test::matw::matrix(3, 1, {1, 2, 3}),
-                                          tras::test::matw::chars("x")});
-  Val v = tras::test::matw::structure(
-      1, 1, {"time", "signals"}, {tras::test::matw::matrix(3, 1, {0, 0.01, 0.02}), sigs});
+  Val sigs = tras::test::matw::structure(
+      1, 1, {"data", "label"},
+      {tras::test::matw::matrix(3, 1, {1, 2, 3}), tras::test::matw::chars("x")});
+  Val v = tras::test::matw::structure(1, 1, {"time", "signals"},
+                                      {tras::test::matw::matrix(3, 1, {0, 0.01, 0.02}), sigs});
   const std::string f = writeTemp("novalues.mat", wr.file({{"log", v}}));
   Mapping m2;
   m2.signals[kAlphaH] = sig("log", 1);
@@ -255,7 +255,8 @@ TEST(MatV5Alignment, RefusesGridsThatDiffer) {
   for (int j = 0; j <= 40; ++j) half.push_back(fx::timeOf(j) + 0.005);
   for (int j = 0; j <= 20; ++j) slow.push_back(0.02 * j);
   for (int j = 0; j <= 40; ++j) late.push_back(fx::timeOf(j) + 3e-11);
-  std::string e = errorOf([&] { readSeries(twoClocks("half.mat", 0, 40, half), twoMapping(), {}, w); });
+  std::string e =
+      errorOf([&] { readSeries(twoClocks("half.mat", 0, 40, half), twoMapping(), {}, w); });
   EXPECT_NE(e.find("time 'a.time' vs 'b.time'"), std::string::npos) << e;
   EXPECT_NE(e.find("an offset that is not a whole number of samples"), std::string::npos) << e;
   e = errorOf([&] { readSeries(twoClocks("slow.mat", 0, 40, slow), twoMapping(), {}, w); });

@@ -41,16 +41,26 @@ Bytes dims(std::initializer_list<std::int32_t> d) {
   for (auto x : d) W.put32(b, static_cast<std::uint32_t>(x));
   return W.element(w::miINT32, b);
 }
-Bytes name(const std::string& s) { return W.element(w::miINT8, Bytes(s.begin(), s.end())); }
-Bytes dbl(std::vector<double> v) { return W.element(w::miDOUBLE, W.encode(w::miDOUBLE, v)); }
-Bytes mm(std::initializer_list<Bytes> parts) { return W.element(w::miMATRIX, cat(parts), false); }
+Bytes name(const std::string& s) {
+  return W.element(w::miINT8, Bytes(s.begin(), s.end()));
+}
+Bytes dbl(std::vector<double> v) {
+  return W.element(w::miDOUBLE, W.encode(w::miDOUBLE, v));
+}
+Bytes mm(std::initializer_list<Bytes> parts) {
+  return W.element(w::miMATRIX, cat(parts), false);
+}
 Bytes file(std::initializer_list<Bytes> vars) {
   Bytes b = W.header();
   for (const auto& v : vars) b.insert(b.end(), v.begin(), v.end());
   return b;
 }
-Bytes scalar(const std::string& n = "x") { return mm({flags(6), dims({1, 1}), name(n), dbl({1})}); }
-Bytes fieldLen(std::int32_t n) { return W.element(w::miINT32, u32s({static_cast<std::uint32_t>(n)})); }
+Bytes scalar(const std::string& n = "x") {
+  return mm({flags(6), dims({1, 1}), name(n), dbl({1})});
+}
+Bytes fieldLen(std::int32_t n) {
+  return W.element(w::miINT32, u32s({static_cast<std::uint32_t>(n)}));
+}
 Bytes fieldNames(std::initializer_list<std::string> names, std::size_t len) {
   Bytes b;
   for (const auto& n : names) {
@@ -132,7 +142,7 @@ std::vector<Case> cases() {
   const Bytes good = compressed(scalar());
   // The declared size matches what is there; the deflate stream itself ends early.
   const Bytes cut = cat({u32s({w::miCOMPRESSED, static_cast<std::uint32_t>(good.size() - 14)}),
-             Bytes(good.begin() + 8, good.end() - 6)});
+                         Bytes(good.begin() + 8, good.end() - 6)});
   Bytes smallBad = cat({u32s({(7u << 16) | w::miINT8}), Bytes(4, 'x')});
   Bytes fnZeroNames = Bytes(8, 0);
   return {
@@ -154,8 +164,7 @@ std::vector<Case> cases() {
        "expected the array flags (miUINT32, 8 bytes), got miDOUBLE"},
       {"unknown class 42", file({mm({flags(42), dims({1, 1}), name("x")})}),
        "unknown array class 42 (expected 1..17)"},
-      {"unknown class 0", file({mm({flags(0), dims({1, 1}), name("x")})}),
-       "unknown array class 0"},
+      {"unknown class 0", file({mm({flags(0), dims({1, 1}), name("x")})}), "unknown array class 0"},
       {"dimensions wrong tag", file({mm({flags(6), dbl({1}), name("x")})}),
        "expected the dimensions (miINT32, at least 2), got miDOUBLE"},
       {"one dimension", file({mm({flags(6), dims({1}), name("x")})}),
@@ -182,11 +191,10 @@ std::vector<Case> cases() {
        "truncated: expected the real part"},
       // ---- char -------------------------------------------------------------------------------
       {"char bomb (2e9 characters in 2 bytes)",
-       file({mm({flags(4), dims({1, 2000000000}), name("x"),
-                 W.element(w::miUINT16, Bytes{'a', 0})})}),
+       file({mm(
+           {flags(4), dims({1, 2000000000}), name("x"), W.element(w::miUINT16, Bytes{'a', 0})})}),
        "need 2000000000 characters"},
-      {"char wrong tag",
-       file({mm({flags(4), dims({1, 1}), name("x"), dbl({1})})}),
+      {"char wrong tag", file({mm({flags(4), dims({1, 1}), name("x"), dbl({1})})}),
        "expected character data, got miDOUBLE"},
       // ---- struct -----------------------------------------------------------------------------
       {"field name length 0 with names",
@@ -198,8 +206,7 @@ std::vector<Case> cases() {
       {"field name length negative",
        file({mm({flags(2), dims({1, 1}), name("x"), fieldLen(-5), fieldNames({"a"}, 8)})}),
        "field name length -5 does not divide"},
-      {"field name length wrong tag",
-       file({mm({flags(2), dims({1, 1}), name("x"), dbl({32})})}),
+      {"field name length wrong tag", file({mm({flags(2), dims({1, 1}), name("x"), dbl({32})})}),
        "expected the field name length (miINT32, 4 bytes), got miDOUBLE"},
       {"empty field name",
        file({mm({flags(2), dims({1, 1}), name("x"), fieldLen(8),
@@ -210,8 +217,7 @@ std::vector<Case> cases() {
                  scalar(""), scalar("")})}),
        "field 'a' appears twice"},
       {"field element wrong tag",
-       file({mm({flags(2), dims({1, 1}), name("x"), fieldLen(8), fieldNames({"a"}, 8),
-                 dbl({1})})}),
+       file({mm({flags(2), dims({1, 1}), name("x"), fieldLen(8), fieldNames({"a"}, 8), dbl({1})})}),
        "x(1).a, byte 200: expected a miMATRIX element, got miDOUBLE"},
       {"field element missing",
        file({mm({flags(2), dims({1, 1}), name("x"), fieldLen(8), fieldNames({"a", "b"}, 8),
@@ -240,30 +246,32 @@ std::vector<Case> cases() {
       {"compressed beyond a small limit", file({good}),
        "declares 56 bytes uncompressed, more than the limit of 40", Op::Reader, 40},
       // ---- the mapping on top (identification) -------------------------------------------------
-      {"MCOS timeseries", file({mm({flags(17), name("x"), name("MCOS"), name("timeseries"),
-                                    mm({flags(13), dims({1, 2}), name(""),
-                                        W.element(w::miUINT32, u32s({1, 2}))})})}),
+      {"MCOS timeseries",
+       file({mm({flags(17), name("x"), name("MCOS"), name("timeseries"),
+                 mm({flags(13), dims({1, 2}), name(""), W.element(w::miUINT32, u32s({1, 2}))})})}),
        "is a MCOS object of class 'timeseries', which cannot be read; save the log as 'Structure "
        "with time'",
        Op::Series},
       {"complex values",
-       file({withValues(mm({flags(6, 0x08), dims({3, 1}), name(""), dbl({1, 2, 3}),
-                            dbl({0, 0, 0})}))}),
+       file({withValues(
+           mm({flags(6, 0x08), dims({3, 1}), name(""), dbl({1, 2, 3}), dbl({0, 0, 0})}))}),
        "is complex (3x1 complex double), expected real values", Op::Series},
       {"sparse values", file({withValues(mm({flags(5), dims({3, 1}), name("")}))}),
        "expected a real numeric vector or matrix, got 3x1 sparse", Op::Series},
-      {"char values", file({withValues(mm({flags(4), dims({1, 3}), name(""),
-                                           W.element(w::miUINT8, Bytes{'a', 'b', 'c'})}))}),
+      {"char values",
+       file({withValues(
+           mm({flags(4), dims({1, 3}), name(""), W.element(w::miUINT8, Bytes{'a', 'b', 'c'})}))}),
        "expected a real numeric vector or matrix, got 1x3 char", Op::Series},
       {"empty miMATRIX as values", file({withValues(W.element(w::miMATRIX, {}, false))}),
        "expected column 1..0, got 1 (0x0 double)", Op::Series},
       {"zero-size values", file({withValues(mm({flags(6), dims({0, 1}), name(""), dbl({})}))}),
        "length mismatch: 0 samples, but its time 'x.time' has 3", Op::Series},
-      {"64-char field names, named elements: fine", file({withValues(
-           mm({flags(6), dims({3, 1}), name("values"), dbl({0.1, 0.2, 0.3})}), 64)}),
+      {"64-char field names, named elements: fine",
+       file({withValues(mm({flags(6), dims({3, 1}), name("values"), dbl({0.1, 0.2, 0.3})}), 64)}),
        "(no error)", Op::Series},
       {"struct without fields (length 0)",
-       file({mm({flags(2), dims({1, 1}), name("x"), fieldLen(0), W.element(w::miINT8, {}, false)})}),
+       file(
+           {mm({flags(2), dims({1, 1}), name("x"), fieldLen(0), W.element(w::miINT8, {}, false)})}),
        "expected a field 'signals'; the struct has fields: none", Op::Series},
       {"no time field", file({[] {
          return mm({flags(2), dims({1, 1}), name("x"), fieldLen(8), fieldNames({"signals"}, 8),
@@ -289,8 +297,8 @@ TEST(MatV5BadInput, EveryCaseItsMessage) {
   int n = 0;
   for (const Case& c : cases()) {
     const std::string e = run(c);
-    EXPECT_NE(e.find(c.fragment), std::string::npos) << c.what << ":\n  got " << e
-                                                     << "\n  want " << c.fragment;
+    EXPECT_NE(e.find(c.fragment), std::string::npos)
+        << c.what << ":\n  got " << e << "\n  want " << c.fragment;
     if (c.fragment != "(no error)" && c.op == Op::Reader) {
       EXPECT_NE(e.find("case.mat: "), std::string::npos) << c.what << ": " << e;
     }
