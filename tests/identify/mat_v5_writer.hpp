@@ -118,20 +118,15 @@ class Writer {
     return f;
   }
 
-  void put16(Bytes& b, std::uint16_t v) const {
-    if (l_.big_endian) v = static_cast<std::uint16_t>((v >> 8) | (v << 8));
-    const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
-    b.insert(b.end(), p, p + 2);
-  }
-  void put32(Bytes& b, std::uint32_t v) const {
-    if (l_.big_endian) v = __builtin_bswap32(v);
-    const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
-    b.insert(b.end(), p, p + 4);
-  }
-  void put64(Bytes& b, std::uint64_t v) const {
-    if (l_.big_endian) v = __builtin_bswap64(v);
-    const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
-    b.insert(b.end(), p, p + 8);
+  void put16(Bytes& b, std::uint16_t v) const { putN(b, v, 2); }
+  void put32(Bytes& b, std::uint32_t v) const { putN(b, v, 4); }
+  void put64(Bytes& b, std::uint64_t v) const { putN(b, v, 8); }
+  /// The low `n` bytes of v in the file's byte order.
+  void putN(Bytes& b, std::uint64_t v, int n) const {
+    for (int k = 0; k < n; ++k) {
+      const int shift = 8 * (l_.big_endian ? n - 1 - k : k);
+      b.push_back(static_cast<std::uint8_t>((v >> shift) & 0xff));
+    }
   }
 
   /// A data element; `small` allows the 4-byte small-data format for <= 4 bytes.
@@ -165,6 +160,10 @@ class Writer {
         case miINT32:
         case miUINT32:
           put32(b, static_cast<std::uint32_t>(static_cast<std::int64_t>(x)));
+          break;
+        case miINT64:
+        case miUINT64:
+          put64(b, static_cast<std::uint64_t>(static_cast<std::int64_t>(x)));
           break;
         case miSINGLE: {
           const float f = static_cast<float>(x);

@@ -3,9 +3,11 @@
 // per-signal time alignment, messages that say what is there, and a table of bad inputs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 
 #include "config/mat_v5.hpp"
 #include "identify/series.hpp"
@@ -279,4 +281,48 @@ TEST(MatV5Alignment, RefusesGridsThatDiffer) {
   EXPECT_NE(e.find("signal 'alpha_h': length mismatch: 9 samples, but its time 'a.time' has 10"),
             std::string::npos)
       << e;
+}
+
+TEST(MatV5Reader, EveryNumericClassAndStorageTypeBothEndians) {
+  namespace mw = tras::test::matw;
+  struct C {
+    int cls;
+    std::uint32_t type;
+    const char* name;
+  };
+  const C classes[] = {
+      {6, mw::miDOUBLE, "double"},  {7, mw::miSINGLE, "single"},  {8, mw::miINT8, "int8"},
+      {9, mw::miUINT8, "uint8"},    {10, mw::miINT16, "int16"},   {11, mw::miUINT16, "uint16"},
+      {12, mw::miINT32, "int32"},   {13, mw::miUINT32, "uint32"}, {14, mw::miINT64, "int64"},
+      {15, mw::miUINT64, "uint64"}, {6, mw::miUINT8, "double"},   {6, mw::miINT16, "double"}};
+  for (bool be : {false, true}) {
+    Layout l;
+    l.big_endian = be;
+    Writer wr(l);
+    std::vector<std::pair<std::string, Val>> vars;
+    for (std::size_t i = 0; i < std::size(classes); ++i) {
+      const bool sign = classes[i].type == mw::miINT8 || classes[i].type == mw::miINT16 ||
+                        classes[i].type == mw::miINT32 || classes[i].type == mw::miINT64;
+      vars.push_back({"v" + std::to_string(i), mw::matrix(1, 3, {sign ? -7.0 : 7.0, 0, 100},
+                                                          classes[i].cls, classes[i].type)});
+    }
+    const auto f = mat::MatV5File::fromBytes(wr.file(vars), "classes.mat");
+    for (std::size_t i = 0; i < std::size(classes); ++i) {
+      SCOPED_TRACE(std::string(classes[i].name) + (be ? " big-endian" : " little-endian"));
+      const mat::Array a = f.read("v" + std::to_string(i));
+      EXPECT_EQ(a.describe(), std::string("1x3 ") + classes[i].name);
+      ASSERT_TRUE(a.isNumeric());
+      EXPECT_EQ(std::abs(a.real[0]), 7.0);
+      EXPECT_EQ(a.real[2], 100.0);
+    }
+  }
+  // Logical: uint8 data with the logical flag.
+  Writer wr{Layout{}};
+  Bytes b =
+      wr.file({{"flag", tras::test::matw::matrix(2, 1, {1, 0}, 9, tras::test::matw::miUINT8)}});
+  b[128 + 8 + 8 + 1] = 0x02;  // array flags byte 1: logical
+  const mat::Array lg = mat::MatV5File::fromBytes(b, "logical.mat").read("flag");
+  EXPECT_EQ(lg.describe(), "2x1 logical");
+  EXPECT_TRUE(lg.isNumeric());
+  EXPECT_EQ(lg.real[0], 1.0);
 }

@@ -4,6 +4,7 @@
 // found by tests/fuzz/fuzz_mat_v5.cpp are kept here as regression cases.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -348,5 +349,6 @@ TEST(MatV5BadInput, MutatedBytesNeverCrash) {
       }
     }
   EXPECT_EQ(refused + read, 3 * 8128);
+  std::printf("mutations: %d refused, %d read\n", refused, read);
   EXPECT_GT(refused, 1000);
 }
