@@ -303,13 +303,14 @@ TEST(MatV5Reader, EveryNumericClassAndStorageTypeBothEndians) {
     for (std::size_t i = 0; i < std::size(classes); ++i) {
       const bool sign = classes[i].type == mw::miINT8 || classes[i].type == mw::miINT16 ||
                         classes[i].type == mw::miINT32 || classes[i].type == mw::miINT64;
-      vars.push_back({"v" + std::to_string(i), mw::matrix(1, 3, {sign ? -7.0 : 7.0, 0, 100},
-                                                          classes[i].cls, classes[i].type)});
+      vars.push_back(
+          {std::string(1, 'a' + static_cast<char>(i)),
+           mw::matrix(1, 3, {sign ? -7.0 : 7.0, 0, 100}, classes[i].cls, classes[i].type)});
     }
     const auto f = mat::MatV5File::fromBytes(wr.file(vars), "classes.mat");
     for (std::size_t i = 0; i < std::size(classes); ++i) {
       SCOPED_TRACE(std::string(classes[i].name) + (be ? " big-endian" : " little-endian"));
-      const mat::Array a = f.read("v" + std::to_string(i));
+      const mat::Array a = f.read(std::string(1, 'a' + static_cast<char>(i)));
       EXPECT_EQ(a.describe(), std::string("1x3 ") + classes[i].name);
       ASSERT_TRUE(a.isNumeric());
       EXPECT_EQ(std::abs(a.real[0]), 7.0);
@@ -325,4 +326,20 @@ TEST(MatV5Reader, EveryNumericClassAndStorageTypeBothEndians) {
   EXPECT_EQ(lg.describe(), "2x1 logical");
   EXPECT_TRUE(lg.isNumeric());
   EXPECT_EQ(lg.real[0], 1.0);
+}
+
+TEST(MatV5Alignment, RigSizedRecordOneSampleEarlier) {
+  // The real log's shape: 12001 samples from t = 0 against 12000 from t = 0.01 (120 s, 100 Hz).
+  std::vector<double> tb;
+  for (int j = 1; j <= 12000; ++j) tb.push_back(fx::timeOf(j));
+  const Series s = readMatRaw(twoClocks("rig_sized.mat", 0, 12000, tb), twoMapping());
+  ASSERT_EQ(s.size(), 12000u);
+  EXPECT_EQ(s.t.front(), 0.01);
+  EXPECT_EQ(s.t.back(), fx::timeOf(12000));
+  EXPECT_EQ(s.s[kAlphaH][0], tras::test::fixtureValue(2, 1));
+  EXPECT_EQ(s.s[kAlphaH][11999], tras::test::fixtureValue(2, 12000));
+  ASSERT_EQ(s.cuts.size(), 1u);
+  EXPECT_EQ(s.cuts[0].source, "a.time");
+  EXPECT_EQ(s.cuts[0].start, 1u);
+  EXPECT_EQ(s.cuts[0].end, 0u);
 }
