@@ -73,6 +73,17 @@ void writeFitCsv(const std::string& path, const Series& d, const std::array<doub
   }
 }
 
+/// One line per time vector that aligning the signals cut (MAT logs with per-structure time).
+std::vector<std::string> alignmentNotes(const Series& s) {
+  std::vector<std::string> out;
+  for (const auto& c : s.cuts)
+    out.push_back(s.file + ": aligned on the common time range [" + g(s.t.front()) + ", " +
+                  g(s.t.back()) + "] s: '" + c.source + "' (" + g(c.first) + " to " + g(c.last) +
+                  " s) lost " + std::to_string(c.start) + " sample(s) at the start and " +
+                  std::to_string(c.end) + " at the end");
+  return out;
+}
+
 Series window(const Series& s, double from, double to) {
   std::size_t a = 0, b = s.size();
   while (a < s.size() && s.t[a] < from - 1e-9) ++a;
@@ -162,12 +173,14 @@ void staticFits(const IdentifyConfig& c, const fs::path& dir, const CopyIn& copy
 struct Data {
   Series est, val;
   bool have_val = false;
+  std::vector<std::string> aligned;  ///< what aligning per-signal time vectors cut (alignmentNotes)
 };
 Data readData(const IdentifyConfig& c, const CopyIn& copyIn, std::vector<std::string>& warnings) {
   Series all = readSeries(c.estimation.file, c.estimation.mapping, c.read, warnings);
+  const std::vector<std::string> aligned = alignmentNotes(all);
   copyIn(c.estimation.file);
   all = window(all, c.estimation.from_s, c.estimation.to_s);
-  Data d{all, {}, false};
+  Data d{all, {}, false, aligned};
   if (c.validation_split > 0) {
     const std::size_t n = all.size(),
                       cut = static_cast<std::size_t>(std::lround(n * (1 - c.validation_split)));
@@ -175,6 +188,7 @@ Data readData(const IdentifyConfig& c, const CopyIn& copyIn, std::vector<std::st
     requireSamples(d.val, c.estimation.file, "validation_split", "validation part");
   } else if (c.validation) {
     d.val = readSeries(c.validation->file, c.validation->mapping, c.read, warnings);
+    for (auto& a : alignmentNotes(d.val)) d.aligned.push_back(a);
     d.val = window(d.val, c.validation->from_s, c.validation->to_s);
     requireSamples(d.val, c.validation->file, "validation.range_s", "validation window");
     if (c.validation->file != c.estimation.file) copyIn(c.validation->file);
@@ -236,6 +250,7 @@ results::DynamicRecord dynamicRecord(const IdentifyConfig& c, const DynamicFitRe
   }
   d.warnings = r.warnings;
   d.data_warnings = warnings;
+  d.data_alignment = data.aligned;
   d.cost_initial = r.initial_cost, d.cost_final = r.cost, d.sigma2 = r.sigma2;
   d.residuals = r.residuals;
   d.iterations = r.iterations;
@@ -258,6 +273,7 @@ void dynamicFit(const IdentifyConfig& c, const fs::path& dir, const CopyIn& copy
   const Data data = readData(c, copyIn, warnings);
   const Series &est = data.est, &val = data.val;
   for (const auto& w : warnings) log << "warning: " << w << "\n";
+  for (const auto& a : data.aligned) log << "data: " << a << "\n";
   log << "estimation data: " << est.size() << " samples at Ts = " << est.Ts << " s ("
       << est.size() * est.Ts << " s), " << c.fit.free.size() << " free parameters\n";
   DynamicFitResult r = fitDynamic(params, est, c.fit);

@@ -94,6 +94,7 @@ void dynamicTables(Ctx& c, const results::DynamicRecord& d) {
   std::vector<std::string> w;
   for (const auto& x : d.warnings) w.push_back("**warning:** " + x);
   for (const auto& x : d.data_warnings) w.push_back("data: " + x);
+  for (const auto& x : d.data_alignment) w.push_back("data: " + x);
   if (!w.empty()) c.doc.bullets(w);
   rows.clear();
   for (const auto& f : d.fit)

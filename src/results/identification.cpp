@@ -58,6 +58,7 @@ json dynamicJson(const DynamicRecord& d) {
   jd["correlation"] = d.correlation;
   jd["warnings"] = d.warnings;
   jd["data_warnings"] = d.data_warnings;
+  jd["data_alignment"] = d.data_alignment;
   jd["cost"] = {{"initial", d.cost_initial},
                 {"final", d.cost_final},
                 {"sigma2", d.sigma2},
@@ -96,6 +97,8 @@ DynamicRecord dynamicFrom(const json& jd) {
   d.correlation = jd.at("correlation").get<std::vector<std::vector<double>>>();
   d.warnings = jd.at("warnings").get<std::vector<std::string>>();
   d.data_warnings = jd.at("data_warnings").get<std::vector<std::string>>();
+  if (jd.contains("data_alignment"))
+    d.data_alignment = jd.at("data_alignment").get<std::vector<std::string>>();
   const json& c = jd.at("cost");
   d.cost_initial = number(c, "initial"), d.cost_final = number(c, "final");
   d.sigma2 = number(c, "sigma2"), d.residuals = c.at("residuals").get<std::size_t>();

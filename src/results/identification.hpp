@@ -39,6 +39,7 @@ struct DynamicRecord {
   std::vector<std::pair<int, double>> delay_search;  ///< delay, final cost
   std::vector<std::vector<double>> correlation;
   std::vector<std::string> warnings, data_warnings;
+  std::vector<std::string> data_alignment;  ///< what aligning per-signal time vectors cut
   double cost_initial = 0, cost_final = 0, sigma2 = 0;
   std::size_t residuals = 0, segments = 0, samples_estimation = 0, samples_validation = 0;
   int iterations = 0, k_step = 0;
