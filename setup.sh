@@ -18,7 +18,7 @@ esac
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libceres-dev libnlopt-cxx-dev libnlopt-dev libsundials-dev libtbb-dev
-  liblapack-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libmatio-dev
+  liblapack-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libmatio-dev zlib1g-dev
   libgtest-dev libbenchmark-dev gnuplot-nox:gnuplot
 )
 # Only the test suite needs these (exported .m/.mat loaded in Octave; the HTML report opened in

@@ -1,7 +1,6 @@
 #pragma once
 // Text and JSON formatting shared by the `tras` subcommands.
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "results/json_util.hpp"

@@ -2,7 +2,6 @@
 // The engine's side of the run directory: config values and evaluations handed to the
 // results writers (results/), and the input files of a campaign for its manifest.
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +11,7 @@
 #include "config/design_file.hpp"
 #include "config/scenario.hpp"
 #include "engine/evaluate.hpp"
+#include "results/json_util.hpp"  // JSON values are the run files' vocabulary
 
 namespace tras::engine {
 
