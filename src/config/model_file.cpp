@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "config/csv.hpp"
@@ -306,6 +307,69 @@ LoadedModel loadModelFile(const std::string& file) {
 
 LoadedModel loadModelString(const std::string& text, const std::string& file) {
   return load(Node::loadString(text, file));
+}
+
+namespace {
+
+std::string g17(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+std::string list(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + g17(v[i]);
+  return s + "]";
+}
+
+void writeCharacteristic(std::ostream& f, const char* name,
+                         const model::Characteristic<double>& c) {
+  if (c.kind() == model::Characteristic<double>::Kind::Table) {
+    f << "  " << name << ":\n    kind: table\n    speed_rpm: " << list(c.speeds())
+      << "\n    control: " << list(c.controlData()) << "\n    thrust_N: " << list(c.thrustData())
+      << "\n";
+  } else {
+    f << "  " << name << ":\n    kind: polynomial\n    speed_to_control: " << list(c.controlData())
+      << "\n    speed_to_thrust: " << list(c.thrustData()) << "\n    speed_range_rpm: {value: ["
+      << g17(c.speedMin()) << ", " << g17(c.speedMax()) << "], unit: rpm}\n";
+  }
+}
+
+/// A YAML double-quoted scalar.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    if (ch == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += ch;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string modelFileYaml(const model::IntecoParams<double>& p, const std::string& description) {
+  std::ostringstream f;
+  f << "# TRAS model file written by tras (identified parameters; see identification.json).\n"
+    << "format: tras-model/1\nmodel: inteco\ndescription: " << quoted(description)
+    << "\nparameters:\n";
+  const AnyModel m = model::IntecoModel<double>(p);
+  for (const auto& pi : parameterInfo("inteco"))
+    f << "  " << pi.key << ": {value: " << g17(parameterValue(m, pi.key)) << ", unit: " << pi.unit
+      << "}\n";
+  f << "characteristics:\n";
+  writeCharacteristic(f, "tail", p.tail);
+  writeCharacteristic(f, "main", p.main);
+  f << "limits:\n  alpha_h: {value: [" << g17(p.limits.alpha_h_min) << ", "
+    << g17(p.limits.alpha_h_max) << "], unit: rad}\n  alpha_v: {value: ["
+    << g17(p.limits.alpha_v_min) << ", " << g17(p.limits.alpha_v_max)
+    << "], unit: rad}\n  end_stop: "
+    << (p.limits.end_stop == model::EndStop::Book ? "book" : "inelastic") << "\n";
+  return f.str();
 }
 
 }  // namespace tras::config

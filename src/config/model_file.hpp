@@ -37,4 +37,8 @@ LoadedModel loadModelFile(const std::string& file);
 /// Same, from YAML text (`file` names it in messages and anchors relative table paths).
 LoadedModel loadModelString(const std::string& text, const std::string& file);
 
+/// An `inteco` model file (tras-model/1) holding `p`: every parameter with its unit, the
+/// characteristics inline (tables or polynomials), the limits; loads back to the same values.
+std::string modelFileYaml(const model::IntecoParams<double>& p, const std::string& description);
+
 }  // namespace tras::config

@@ -37,19 +37,6 @@ std::string list(const std::vector<double>& v) {
   return s + "]";
 }
 
-void writeCharacteristic(std::ostream& f, const char* name,
-                         const model::Characteristic<double>& c) {
-  if (c.kind() == model::Characteristic<double>::Kind::Table) {
-    f << "  " << name << ":\n    kind: table\n    speed_rpm: " << list(c.speeds())
-      << "\n    control: " << list(c.controlData()) << "\n    thrust_N: " << list(c.thrustData())
-      << "\n";
-  } else {
-    f << "  " << name << ":\n    kind: polynomial\n    speed_to_control: " << list(c.controlData())
-      << "\n    speed_to_thrust: " << list(c.thrustData()) << "\n    speed_range_rpm: {value: ["
-      << g17(c.speedMin()) << ", " << g17(c.speedMax()) << "], unit: rpm}\n";
-  }
-}
-
 const auto& kOutNames = results::kOutputNames;
 
 void writeFitCsv(const std::string& path, const Series& d, const std::array<double, 4>& w,
@@ -312,27 +299,6 @@ void dynamicFit(const IdentifyConfig& c, const fs::path& dir, const CopyIn& copy
 }
 }  // namespace
 
-std::string modelFileYaml(const model::IntecoParams<double>& p, const std::string& description) {
-  std::ostringstream f;
-  f << "# TRAS model file written by `tras identify` (identified parameters; see report.md).\n"
-    << "format: tras-model/1\nmodel: inteco\ndescription: " << nlohmann::json(description).dump()
-    << "\nparameters:\n";
-  const auto& info = config::parameterInfo("inteco");
-  for (const auto& pi : info) {
-    const int i = paramIndex(pi.key);
-    f << "  " << pi.key << ": {value: " << g17(param(p, i)) << ", unit: " << pi.unit << "}\n";
-  }
-  f << "characteristics:\n";
-  writeCharacteristic(f, "tail", p.tail);
-  writeCharacteristic(f, "main", p.main);
-  f << "limits:\n  alpha_h: {value: [" << g17(p.limits.alpha_h_min) << ", "
-    << g17(p.limits.alpha_h_max) << "], unit: rad}\n  alpha_v: {value: ["
-    << g17(p.limits.alpha_v_min) << ", " << g17(p.limits.alpha_v_max)
-    << "], unit: rad}\n  end_stop: "
-    << (p.limits.end_stop == model::EndStop::Book ? "book" : "inelastic") << "\n";
-  return f.str();
-}
-
 std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std::ostream& log) {
   const auto t_all = Clock::now();
   const fs::path dir(out_dir);
@@ -362,7 +328,7 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
   {
     std::ofstream f(model_path);
     if (!f) throw InputError(model_path, "", "cannot write file");
-    f << modelFileYaml(params, "identified by tras identify from " + c.file);
+    f << config::modelFileYaml(params, "identified by tras identify from " + c.file);
   }
   // The written file must load with the project's loader (round trip).
   config::loadModelFile(model_path);

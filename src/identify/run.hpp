@@ -10,8 +10,6 @@
 
 namespace tras::identify {
 
-/// A tras-model/1 file (YAML text) for `inteco` parameters; characteristics written inline.
-std::string modelFileYaml(const model::IntecoParams<double>& p, const std::string& description);
 
 /// Runs the identification and writes results to `out_dir`; progress lines go to `log`.
 /// Returns the path of the written model file.

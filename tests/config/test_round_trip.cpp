@@ -161,3 +161,35 @@ TEST(RoundTrip, ExplicitPlantPolesAndKalman) {
   EXPECT_EQ(b.planes[0].spec.observer.poles[1], std::complex<double>(-15, 4));
   EXPECT_EQ(b.planes[1].spec.observer.Qn(0, 1), 0.1);
 }
+
+// The model writer (what `tras identify` writes as model.yaml) beside its reader: every shipped
+// inteco model file written back from its values loads to the same parameters, characteristics
+// and limits.
+TEST(RoundTrip, EveryShippedIntecoModelFileWritesBackToTheSameValues) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(kSrc + "/scenarios/models")) {
+    if (e.path().extension() != ".yaml") continue;
+    const config::LoadedModel a = config::loadModelFile(e.path().string());
+    if (std::string(a.kind()) != "inteco") continue;
+    SCOPED_TRACE(e.path().string());
+    const auto& p = std::get<model::IntecoModel<double>>(a.model).params();
+    const config::LoadedModel b = config::loadModelString(
+        config::modelFileYaml(p, "round trip: \"quoted\"\nand a second line"),
+        (tmp() / e.path().filename()).string());
+    EXPECT_EQ(b.description, "round trip: \"quoted\"\nand a second line");
+    for (const auto& info : config::parameterInfo("inteco"))
+      EXPECT_EQ(config::parameterValue(a.model, info.key), config::parameterValue(b.model, info.key))
+          << info.key;
+    const auto& q = std::get<model::IntecoModel<double>>(b.model).params();
+    for (auto c : {&model::IntecoParams<double>::tail, &model::IntecoParams<double>::main}) {
+      EXPECT_EQ((p.*c).kind(), (q.*c).kind());
+      EXPECT_EQ((p.*c).controlData(), (q.*c).controlData());
+      EXPECT_EQ((p.*c).thrustData(), (q.*c).thrustData());
+      EXPECT_EQ((p.*c).speeds(), (q.*c).speeds());
+    }
+    EXPECT_EQ(p.limits.alpha_v_max, q.limits.alpha_v_max);
+    EXPECT_EQ(p.limits.end_stop, q.limits.end_stop);
+    ++n;
+  }
+  EXPECT_GE(n, 2);
+}
