@@ -12,14 +12,14 @@ namespace tras::identify {
 inline constexpr int kParams = 17;
 /// Keys, as in the model file.
 inline constexpr std::array<const char*, kParams> kParamKeys = {
-    "inv_I_h", "inv_I_v", "l_t", "l_m", "D_h",  "E_h",  "J_v", "k_fh",
-    "k_fv",    "g_c",     "g_s", "k_c", "k_hv", "c_vh", "a_h", "a_v", "k_spring"};
+    "inv_I_h", "inv_I_v", "l_t", "l_m",  "D_h",  "E_h", "J_v", "k_fh",    "k_fv",
+    "g_c",     "g_s",     "k_c", "k_hv", "c_vh", "a_h", "a_v", "k_spring"};
 
 /// Parameter i of a (double or Jet) parameter set.
 template <class T>
 T& param(model::IntecoParams<T>& p, int i) {
-  T* const ptrs[kParams] = {&p.inv_I_h, &p.inv_I_v, &p.l_t,  &p.l_m, &p.D_h, &p.E_h,
-                            &p.J_v,     &p.k_fh,    &p.k_fv, &p.g_c, &p.g_s, &p.k_c,
+  T* const ptrs[kParams] = {&p.inv_I_h, &p.inv_I_v, &p.l_t,  &p.l_m, &p.D_h,     &p.E_h,
+                            &p.J_v,     &p.k_fh,    &p.k_fv, &p.g_c, &p.g_s,     &p.k_c,
                             &p.k_hv,    &p.c_vh,    &p.a_h,  &p.a_v, &p.k_spring};
   return *ptrs[i];
 }
@@ -32,18 +32,6 @@ inline int paramIndex(const std::string& key) {
   for (int i = 0; i < kParams; ++i)
     if (key == kParamKeys[i]) return i;
   return -1;
-}
-
-/// One fixed-step RK4 step of any scalar type with u held (no end-stop projection: the gate in
-/// the model's derivative still applies). Used by the fits so that the simulation is the
-/// same code in double and in ceres::Jet.
-template <class Model, class T>
-void rk4StepT(const Model& m, model::State<T>& x, const model::Input<T>& u, double h) {
-  const model::State<T> k1 = m.derivative(x, u);
-  const model::State<T> k2 = m.derivative((x + (0.5 * h) * k1).eval(), u);
-  const model::State<T> k3 = m.derivative((x + (0.5 * h) * k2).eval(), u);
-  const model::State<T> k4 = m.derivative((x + h * k3).eval(), u);
-  x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
 }  // namespace tras::identify

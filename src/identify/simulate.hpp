@@ -6,6 +6,7 @@
 
 #include "identify/params.hpp"
 #include "identify/series.hpp"
+#include "sim/integrators.hpp"
 
 namespace tras::identify {
 
@@ -20,6 +21,12 @@ inline model::Input<double> inputAt(const Series& d, long k, int delay) {
 
 /// Simulates from state x at sample `start` over `steps` samples; f(k, x) sees the state at
 /// sample start + k for k = 0..steps. The input is held over each sample (zero-order hold).
+/// Integration: the simulator's RK4 (sim::fixedSteps) WITH the end-stop and rotor-bound
+/// projection after each substep (sim::ProjectLimits), so that the fitted plant is the plant of
+/// `tras simulate` and of tuning (replay.yaml reproduces the fit also at a stop). The clamp is
+/// not smooth: on a ceres::Jet it sets the value and zeroes the derivative part (a state held at
+/// a stop does not move with the parameters), so the cost stays continuous with a kink where a
+/// trajectory starts to touch a stop, the same kind of kink the derivative's gates already have.
 template <class T, class F>
 void simulateRecord(const model::IntecoModel<T>& m, model::State<T> x, const Series& d,
                     std::size_t start, std::size_t steps, int delay, int substeps, F&& f) {
@@ -29,7 +36,7 @@ void simulateRecord(const model::IntecoModel<T>& m, model::State<T> x, const Ser
     if (k == steps) break;
     const model::Input<double> ud = inputAt(d, static_cast<long>(start + k), delay);
     const model::Input<T> u{T(ud[0]), T(ud[1])};
-    for (int s = 0; s < substeps; ++s) rk4StepT(m, x, u, h);
+    sim::fixedSteps(sim::Method::Rk4, m, x, u, h, substeps, sim::ProjectLimits{});
   }
 }
 

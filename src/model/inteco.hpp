@@ -24,8 +24,11 @@ struct IntecoParams {
   T c_vh{0.0178200378418};                       ///< main motor reaction on azimuth, N m per u_v
   T a_h{0}, a_v{0};                              ///< rotor-speed damping, N m s/(rad rpm)
   T k_spring{0};  ///< cable restoring torque on azimuth, N m/rad (0 = off, as the book)
-  Characteristic<T> tail, main;                  ///< rotor characteristics (tail: azimuth)
+  Characteristic<T> tail, main;  ///< rotor characteristics (tail: azimuth)
   Limits limits;
+
+  /// Azimuth inertia J_h(a_v) = D_h cos^2 a_v + E_h, kg m^2, from cos_av = cos a_v.
+  T azimuthInertia(const T& cos_av) const { return D_h * cos_av * cos_av + E_h; }
 
   template <class U>
   IntecoParams<U> cast() const {
@@ -55,7 +58,7 @@ class IntecoModel {
     using std::cos;
     using std::sin;
     const T ca = cos(x[kAlphaV]), sa = sin(x[kAlphaV]);
-    const T J_h = p_.D_h * ca * ca + p_.E_h;
+    const T J_h = p_.azimuthInertia(ca);
     const T Om_h = x[kMomentumH] / J_h;
     const T Om_v = x[kMomentumV] / p_.J_v;
     const T w_h = x[kRotorH], w_v = x[kRotorV];
@@ -84,7 +87,7 @@ class IntecoModel {
     using std::cos;
     const T ca = cos(T(a_v));
     State<T> x;
-    x << T(a_h), (p.D_h * ca * ca + p.E_h) * Om_h, T(w_h), T(a_v), p.J_v * Om_v, T(w_v);
+    x << T(a_h), p.azimuthInertia(ca) * Om_h, T(w_h), T(a_v), p.J_v * Om_v, T(w_v);
     return x;
   }
   State<T> stateFrom(double a_h, double Om_h, double w_h, double a_v, double Om_v,
@@ -97,7 +100,7 @@ class IntecoModel {
   T rotorSpeedV(const State<T>& x) const { return x[kRotorV]; }
 
   /// Enforces end stops and rotor bounds after a step; returns the active LimitFlag bits.
-  unsigned project(State<double>& x) const { return projectPlanes(x, p_.limits, rotorBounds()); }
+  unsigned project(State<T>& x) const { return projectPlanes(x, p_.limits, rotorBounds()); }
 
   const IntecoParams<T>& params() const { return p_; }
   IntecoParams<T>& params() { return p_; }

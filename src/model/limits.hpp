@@ -20,16 +20,18 @@ inline void gateEndStop(const T& angle, const T& momentum, T& d_angle, T& d_mome
 }
 
 /// Clamps the angle to [lo, hi]; an inelastic stop also removes the momentum into the stop.
-/// Returns true when the angle is at a stop.
-inline bool projectEndStop(double& angle, double& momentum, double lo, double hi, EndStop mode) {
-  if (angle >= hi) {
-    angle = hi;
-    if (mode == EndStop::Inelastic && momentum > 0) momentum = 0;
+/// Returns true when the angle is at a stop. Decided on the value part; on a Jet the clamped
+/// entries become constants (value set, derivative part zero).
+template <class T>
+inline bool projectEndStop(T& angle, T& momentum, double lo, double hi, EndStop mode) {
+  if (valueOf(angle) >= hi) {
+    angle = T(hi);
+    if (mode == EndStop::Inelastic && valueOf(momentum) > 0) momentum = T(0);
     return true;
   }
-  if (angle <= lo) {
-    angle = lo;
-    if (mode == EndStop::Inelastic && momentum < 0) momentum = 0;
+  if (valueOf(angle) <= lo) {
+    angle = T(lo);
+    if (mode == EndStop::Inelastic && valueOf(momentum) < 0) momentum = T(0);
     return true;
   }
   return false;
@@ -43,13 +45,14 @@ inline void gateRotor(const T& state, T& d_state, double lo, double hi) {
 }
 
 /// Clamps a rotor state to [lo, hi]; returns true when it is at a bound.
-inline bool projectRotor(double& state, double lo, double hi) {
-  if (state >= hi) {
-    state = hi;
+template <class T>
+inline bool projectRotor(T& state, double lo, double hi) {
+  if (valueOf(state) >= hi) {
+    state = T(hi);
     return true;
   }
-  if (state <= lo) {
-    state = lo;
+  if (valueOf(state) <= lo) {
+    state = T(lo);
     return true;
   }
   return false;
@@ -72,7 +75,8 @@ inline void gatePlanes(const State<T>& x, State<T>& dx, const Limits& L, const R
 }
 
 /// Both planes' projections after a step; returns the active LimitFlag bits.
-inline unsigned projectPlanes(State<double>& x, const Limits& L, const RotorBounds& r) {
+template <class T>
+inline unsigned projectPlanes(State<T>& x, const Limits& L, const RotorBounds& r) {
   unsigned f = kNoLimit;
   if (projectEndStop(x[kAlphaH], x[kMomentumH], L.alpha_h_min, L.alpha_h_max, L.end_stop))
     f |= kStopH;

@@ -84,7 +84,7 @@ class PaperModel {
   T rotorSpeedV(const State<T>& x) const { return x[kRotorV] / p_.I_v; }
 
   /// Enforces end stops and the rotor bounds (the monotone range of the paper's u(w), D8).
-  unsigned project(State<double>& x) const { return projectPlanes(x, p_.limits, rotorBounds()); }
+  unsigned project(State<T>& x) const { return projectPlanes(x, p_.limits, rotorBounds()); }
 
   const PaperParams<T>& params() const { return p_; }
   PaperParams<T>& params() { return p_; }

@@ -1,7 +1,9 @@
 #pragma once
 // Fixed-step integrators over one sample with the input held (zero-order hold): classic RK4
 // and Dormand-Prince 5 (the 5th-order solution of the Dormand-Prince pair, as Simulink's
-// fixed-step `ode5`). After each (sub)step the model's end stops and rotor bounds are applied.
+// fixed-step `ode5`), templated on the scalar (double for simulation, ceres::Jet for
+// identification). What follows each (sub)step is an explicit policy: ProjectLimits (the
+// model's end stops and rotor bounds, the plant's semantics) or NoProjection (gates only).
 #include <string>
 
 #include "model/types.hpp"
@@ -14,11 +16,27 @@ enum class Method { Rk4, Dp5, Cvode };
 Method methodFromName(const std::string& name);
 const char* methodName(Method m);
 
+/// After-step policy: the model's project() clamps end stops and rotor bounds and returns the
+/// active LimitFlag bits. On a Jet the clamp sets the value and zeroes the derivative part (a
+/// state held at a stop does not depend on the parameters): continuous, with a kink.
+struct ProjectLimits {
+  template <class Model, class T>
+  unsigned operator()(const Model& m, model::State<T>& x) const {
+    return m.project(x);
+  }
+};
+/// After-step policy: nothing (only the gates inside the model's derivative apply).
+struct NoProjection {
+  template <class Model, class T>
+  unsigned operator()(const Model&, model::State<T>&) const {
+    return 0;
+  }
+};
+
 /// One RK4 step of length h with input u held.
-template <class Model>
-inline void rk4Step(const Model& m, model::State<double>& x, const model::Input<double>& u,
-                    double h) {
-  using S = model::State<double>;
+template <class Model, class T>
+inline void rk4Step(const Model& m, model::State<T>& x, const model::Input<T>& u, double h) {
+  using S = model::State<T>;
   const S k1 = m.derivative(x, u);
   const S k2 = m.derivative(x + (0.5 * h) * k1, u);
   const S k3 = m.derivative(x + (0.5 * h) * k2, u);
@@ -27,10 +45,9 @@ inline void rk4Step(const Model& m, model::State<double>& x, const model::Input<
 }
 
 /// One Dormand-Prince 5th-order step of length h with input u held (Simulink ode5).
-template <class Model>
-inline void dp5Step(const Model& m, model::State<double>& x, const model::Input<double>& u,
-                    double h) {
-  using S = model::State<double>;
+template <class Model, class T>
+inline void dp5Step(const Model& m, model::State<T>& x, const model::Input<T>& u, double h) {
+  using S = model::State<T>;
   const S k1 = m.derivative(x, u);
   const S k2 = m.derivative(x + h * (1.0 / 5.0) * k1, u);
   const S k3 = m.derivative(x + h * ((3.0 / 40.0) * k1 + (9.0 / 40.0) * k2), u);
@@ -47,8 +64,24 @@ inline void dp5Step(const Model& m, model::State<double>& x, const model::Input<
             (2187.0 / 6784.0) * k5 + (11.0 / 84.0) * k6);
 }
 
+/// `steps` fixed steps of length h (Rk4 or Dp5) with u held, `after` applied after each step;
+/// returns what the last `after` returned (the LimitFlag bits for ProjectLimits).
+template <class Model, class T, class After>
+inline unsigned fixedSteps(Method method, const Model& m, model::State<T>& x,
+                           const model::Input<T>& u, double h, int steps, After after) {
+  unsigned flags = 0;
+  for (int i = 0; i < steps; ++i) {
+    if (method == Method::Rk4)
+      rk4Step(m, x, u, h);
+    else
+      dp5Step(m, x, u, h);
+    flags = after(m, x);
+  }
+  return flags;
+}
+
 /// Advances a plant over one sample Ts with a fixed-step method and `substeps` steps per
-/// sample. Returns the LimitFlag bits active after the sample.
+/// sample, projecting the limits after each step. Returns the LimitFlag bits after the sample.
 template <class Model>
 class FixedStepper {
  public:
@@ -56,16 +89,7 @@ class FixedStepper {
       : m_(&m), method_(method), substeps_(substeps) {}
 
   unsigned advance(model::State<double>& x, const model::Input<double>& u, double Ts) {
-    const double h = Ts / substeps_;
-    unsigned flags = 0;
-    for (int i = 0; i < substeps_; ++i) {
-      if (method_ == Method::Rk4)
-        rk4Step(*m_, x, u, h);
-      else
-        dp5Step(*m_, x, u, h);
-      flags = m_->project(x);
-    }
-    return flags;
+    return fixedSteps(method_, *m_, x, u, Ts / substeps_, substeps_, ProjectLimits{});
   }
 
  private:
