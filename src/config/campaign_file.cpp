@@ -8,6 +8,7 @@
 
 #include "config/node.hpp"
 #include "util/error.hpp"
+#include "util/file.hpp"
 
 namespace tras::config {
 namespace {
@@ -22,14 +23,6 @@ std::string joined(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
   return s;
-}
-
-std::string readBytes(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, "", "cannot read the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 SearchParameter parameter(const Node& n, ControllerFile::Kind kind) {
@@ -186,7 +179,7 @@ CampaignFile loadCampaignFile(const std::string& file) {
   if (root["format"].string() != "tras-campaign/1") root["format"].fail("expected tras-campaign/1");
   CampaignFile c;
   c.file = file;
-  c.text = readBytes(file);
+  c.text = util::readFile(file);
   c.name = root.has("name") ? root["name"].string() : std::filesystem::path(file).stem().string();
   if (c.name.empty() || c.name.find_first_of("/\\ ") != std::string::npos)
     root["name"].fail("expected a non-empty name without spaces or slashes");

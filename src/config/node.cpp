@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "util/error.hpp"
+#include "util/file.hpp"
 
 namespace tras::config {
 
@@ -14,11 +15,7 @@ Node::Node(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
 Node Node::loadFile(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file, "", "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return loadString(ss.str(), file);
+  return loadString(util::readFile(file, "cannot open file"), file);
 }
 
 Node Node::loadString(const std::string& text, const std::string& file) {

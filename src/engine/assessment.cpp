@@ -14,6 +14,7 @@
 #include "engine/evaluate.hpp"
 #include "engine/run_files.hpp"
 #include "util/error.hpp"
+#include "util/format.hpp"
 #include "util/names.hpp"
 
 namespace tras::engine {
@@ -43,9 +44,7 @@ AssessedRun runOne(const config::Scenario& s, const std::string& stem, const Ent
 
 std::string fmt(double v, int prec = 2) {
   if (std::isnan(v)) return "–";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", prec, v);
-  return b;
+  return util::format("%.*f", prec, v);
 }
 
 double metricOf(const metrics::PlaneMetrics& m, const std::string& k) {

@@ -13,6 +13,7 @@
 #include "engine/journal.hpp"
 #include "engine/run_files.hpp"
 #include "util/error.hpp"
+#include "util/file.hpp"
 #include "util/names.hpp"
 
 namespace tras::engine {
@@ -261,10 +262,7 @@ std::string inputsHash(const config::CampaignFile& c) {
   std::string all = c.text;
   const auto add = [&all](const std::string& file) {
     if (file.empty()) return;
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    all += '\0' + file + '\0' + ss.str();
+    all += '\0' + file + '\0' + util::tryReadFile(file).value_or("");
   };
   for (const auto& s : c.scenarios) add(s.file), add(s.scenario.model_file);
   add(c.controller_file);

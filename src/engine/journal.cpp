@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "util/error.hpp"
+#include "util/file.hpp"
 
 namespace tras::engine {
 
@@ -23,11 +24,7 @@ std::string hex64(std::uint64_t h) {
 }
 
 JournalContents readJournal(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot read the journal");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = util::readFile(path, "cannot read the journal");
   JournalContents j;
   std::size_t pos = 0, line = 0;
   bool have_header = false;

@@ -19,30 +19,19 @@
 #include "model/trim.hpp"
 #include "runtime/sha256.hpp"
 #include "util/error.hpp"
+#include "util/file.hpp"
+#include "util/time.hpp"
 
 namespace tras::exporter {
 namespace {
 namespace fs = std::filesystem;
 
 std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot read file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return util::readFile(path, "cannot read file");
 }
 
 SourceFile hashed(const std::string& role, const std::string& path) {
   return {role, path, runtime::sha256_hex(readText(path))};
-}
-
-std::string nowUtc() {
-  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
 }
 
 template <int NX, int NU, int NY>
@@ -235,7 +224,7 @@ GainSet fromControllerFile(const config::ControllerFile& c, const ExportOptions&
   g.name = c.name;
   g.description = c.description;
   g.Ts = c.Ts;
-  s.provenance.created_utc = o.created_utc.empty() ? nowUtc() : o.created_utc;
+  s.provenance.created_utc = o.created_utc.empty() ? util::isoUtc() : o.created_utc;
   s.provenance.files.push_back(hashed("controller", c.file));
   if (c.kind == config::ControllerFile::Kind::Ccpidc) {
     g.controller = "ccpidc";

@@ -11,6 +11,7 @@
 #include "config/csv.hpp"
 #include "identify/simulate.hpp"
 #include "util/error.hpp"
+#include "util/format.hpp"
 
 namespace tras::identify {
 namespace {
@@ -18,14 +19,10 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 std::string g17(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
+  return util::format("%.17g", v);
 }
 std::string g(double v, int p = 6) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*g", p, v);
-  return b;
+  return util::format("%.*g", p, v);
 }
 std::string list(const std::vector<double>& v) {
   std::string s = "[";
@@ -387,7 +384,7 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
         << "-replay\nplant: {model: model.yaml, integrator: rk4, substeps: " << c.fit.substeps
         << "}\nTs: " << g17(rep.Ts) << "\nduration: " << g17((rep.size() - 1) * rep.Ts)
         << "\ninitial_state: {alpha_h: " << g17(x0[0]) << ", alpha_v: " << g17(x0[3])
-        << ", omega_h: " << g17(x0[1] / (params.D_h * ca * ca + params.E_h))
+        << ", omega_h: " << g17(x0[1] / params.azimuthInertia(ca))
         << ", omega_v: " << g17(x0[4] / params.J_v) << ", w_h: " << g17(x0[2])
         << ", w_v: " << g17(x0[5]) << "}\ninput:\n"
         << "  u_h: {type: csv, file: replay_inputs.csv, time: t, column: u_h}\n"

@@ -7,15 +7,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "util/file.hpp"
+
 namespace tras::report {
 namespace {
 namespace fs = std::filesystem;
 
 std::string slurp(const fs::path& file) {
-  std::ifstream f(file, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  return util::tryReadFile(file.string()).value_or("");
 }
 
 std::string relative(const std::string& path, const std::string& dir) {

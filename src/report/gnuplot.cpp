@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "util/file.hpp"
+
 extern char** environ;
 
 namespace tras::report {
@@ -40,10 +42,7 @@ int run(const std::vector<std::string>& argv, const std::string& cwd, const std:
 }
 
 std::string slurp(const std::string& file) {
-  std::ifstream f(file);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  return util::tryReadFile(file).value_or("");
 }
 
 std::string firstLine(const std::string& s) {

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "util/file.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -20,10 +22,7 @@ int run(const std::string& args) {
 const std::string kSrc = TRAS_SOURCE_DIR;
 
 std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  return tras::util::tryReadFile(p.string()).value_or("");
 }
 
 // A temp dir with a 10 s step scenario and a tiny decoupled PSO campaign (swarm 8 x 3

@@ -9,6 +9,7 @@
 
 #include "config/csv.hpp"
 #include "config/model_file.hpp"
+#include "util/file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -19,8 +20,7 @@ int run(const std::string& args, const std::string& log) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 std::string slurp(const std::string& f) {
-  std::ifstream in(f);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return tras::util::tryReadFile(f).value_or("");
 }
 }  // namespace
 
