@@ -9,6 +9,7 @@
 
 #include "config/controller_file.hpp"
 #include "export/formats.hpp"
+#include "util/file.hpp"
 
 namespace tras::test {
 
@@ -39,10 +40,7 @@ inline void writeFile(const std::filesystem::path& p, const std::string& text) {
 }
 
 inline std::string readFile(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return util::tryReadFile(p.string()).value_or("");
 }
 
 }  // namespace tras::test
