@@ -17,6 +17,8 @@ std::string checksumOf(const GainSet& s);
 std::string headerLines(const GainSet& s, const std::string& prefix, const std::string& cs);
 /// A number in the .m / .h files: shortest round-trip, "-0.0" for negative zero.
 std::string mNumber(double d);
+/// The rows of a matrix variable, each `open` + "a, b, ..." + `close`, joined by `sep`.
+std::string matrixRows(const Variable& v, const char* open, const char* close, const char* sep);
 /// A finite number of a .m / .h file (blanks ignored); InputError(path, name, ...) otherwise.
 double parseNumber(const std::string& tok, const std::string& path, const std::string& name);
 /// Rows separated by `rowsep`, entries by ',' into v.rows, v.cols, v.values (row-major).

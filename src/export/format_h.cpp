@@ -8,10 +8,6 @@
 
 namespace tras::exporter {
 namespace {
-using detail::checksumOf;
-using detail::headerLines;
-using detail::mNumber;
-
 std::string escapeC(const std::string& s) {
   std::string r;
   for (char c : s) {
@@ -24,9 +20,9 @@ std::string escapeC(const std::string& s) {
 }  // namespace
 
 std::string toCHeader(const GainSet& s) {
-  const std::string cs = checksumOf(s);
+  const std::string cs = detail::checksumOf(s);
   std::ostringstream o;
-  o << headerLines(s, "// ", cs);
+  o << detail::headerLines(s, "// ", cs);
   o << "// Names: tras_<variable> (variables as in the .m file; matrices row-major [rows][cols]).\n"
        "// No dependencies; C99 or C++11 and later.\n"
        "#ifndef TRAS_GAINS_H\n#define TRAS_GAINS_H\n"
@@ -37,16 +33,10 @@ std::string toCHeader(const GainSet& s) {
     if (v.is_text) {
       o << "char tras_" << v.name << "[] = \"" << escapeC(v.text) << "\";";
     } else if (v.rows == 1 && v.cols == 1) {
-      o << "double tras_" << v.name << " = " << mNumber(v.values[0]) << ";";
+      o << "double tras_" << v.name << " = " << detail::mNumber(v.values[0]) << ";";
     } else {
-      o << "double tras_" << v.name << "[" << v.rows << "][" << v.cols << "] = {";
-      for (int i = 0; i < v.rows; ++i) {
-        o << (i ? ", {" : "{");
-        for (int j = 0; j < v.cols; ++j)
-          o << (j ? ", " : "") << mNumber(v.values[static_cast<std::size_t>(i * v.cols + j)]);
-        o << "}";
-      }
-      o << "};";
+      o << "double tras_" << v.name << "[" << v.rows << "][" << v.cols << "] = {"
+        << detail::matrixRows(v, "{", "}", ", ") << "};";
     }
     o << "  // " << (v.unit.empty() ? "" : "[" + v.unit + "] ") << v.doc << "\n";
   }

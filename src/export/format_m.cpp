@@ -7,10 +7,6 @@
 
 namespace tras::exporter {
 namespace {
-using detail::checksumOf;
-using detail::headerLines;
-using detail::mNumber;
-
 std::string escapeM(const std::string& s) {
   std::string r;
   for (char c : s) {
@@ -22,9 +18,9 @@ std::string escapeM(const std::string& s) {
 }  // namespace
 
 std::string toMScript(const GainSet& s) {
-  const std::string cs = checksumOf(s);
+  const std::string cs = detail::checksumOf(s);
   std::ostringstream o;
-  o << headerLines(s, "% ", cs);
+  o << detail::headerLines(s, "% ", cs);
   if (s.gains.controller == "dilqrc")
     o << "% Simulink: observer = Discrete State-Space block A = F, B = [Gu Gy], C = eye, D = 0,\n"
          "% sample time Ts, input [u_sat - u0; y - y0]; control u = u0 - K*xhat + Ke*x_a,\n"
@@ -37,15 +33,9 @@ std::string toMScript(const GainSet& s) {
     if (v.is_text) {
       o << "'" << escapeM(v.text) << "';";
     } else if (v.rows == 1 && v.cols == 1) {
-      o << mNumber(v.values[0]) << ";";
+      o << detail::mNumber(v.values[0]) << ";";
     } else {
-      o << "[";
-      for (int i = 0; i < v.rows; ++i) {
-        if (i) o << "; ";
-        for (int j = 0; j < v.cols; ++j)
-          o << (j ? ", " : "") << mNumber(v.values[static_cast<std::size_t>(i * v.cols + j)]);
-      }
-      o << "];";
+      o << "[" << detail::matrixRows(v, "", "", "; ") << "];";
     }
     o << "  % " << (v.unit.empty() ? "" : "[" + v.unit + "] ") << v.doc << "\n";
   }

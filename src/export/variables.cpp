@@ -132,6 +132,18 @@ std::string mNumber(double d) {
   return s;
 }
 
+std::string matrixRows(const Variable& v, const char* open, const char* close, const char* sep) {
+  std::string s;
+  for (int i = 0; i < v.rows; ++i) {
+    s += i ? sep : "";
+    s += open;
+    for (int j = 0; j < v.cols; ++j)
+      s += (j ? ", " : "") + mNumber(v.values[static_cast<std::size_t>(i * v.cols + j)]);
+    s += close;
+  }
+  return s;
+}
+
 double parseNumber(const std::string& tok, const std::string& path, const std::string& name) {
   std::string t;
   for (char c : tok)

@@ -1,7 +1,3 @@
-# One GoogleTest executable per tests/util/test_*.cpp (the header-only helpers of src/util).
-file(GLOB TRAS_util_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-foreach(src ${TRAS_util_TESTS})
-  get_filename_component(name ${src} NAME_WE)
-  tras_add_test(util_${name} ${src})
-  target_link_libraries(util_${name} PRIVATE tras_util)
-endforeach()
+# The header-only helpers of src/util.
+tras_add_test(util_test_util test_util.cpp)
+target_link_libraries(util_test_util PRIVATE tras_util)
