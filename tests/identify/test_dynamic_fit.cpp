@@ -31,7 +31,7 @@ TEST(IdentifyDynamic, RecoversTenParametersAndTheDelay) {
   test::SynthOptions so;
   so.duration = 30;
   const Series d = test::makeSynthetic(truth, so);
-  // The azimuth stays off its stops (the fit's RK4 has no projection).
+  // The record stays off the end stops (a record resting on a stop carries no information).
   for (double a : d.s[kAlphaH]) ASSERT_LT(std::abs(a), 5.5);
   for (double a : d.s[kAlphaV]) ASSERT_LT(std::abs(a), 1.4);
   DynamicFitOptions o;
