@@ -7,6 +7,9 @@
 #include <sstream>
 
 #include "results/names.hpp"
+#include "util/file.hpp"
+#include "util/format.hpp"
+#include "util/names.hpp"
 
 namespace tras::report {
 
@@ -35,9 +38,7 @@ void Ctx::figure(FigureSpec spec, const std::string& caption) {
 
 std::string fmt(double v, const char* f) {
   if (!std::isfinite(v)) return std::isinf(v) ? (v > 0 ? "Inf" : "-Inf") : "n/a";
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
+  return util::format(f, v);
 }
 
 std::string rel(const fs::path& p, const fs::path& base) {
@@ -47,16 +48,7 @@ std::string rel(const fs::path& p, const fs::path& base) {
 }
 
 std::string slug(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    if (std::isalnum(u))
-      o += static_cast<char>(std::tolower(u));
-    else if (o.empty() || o.back() != '_')
-      o += '_';
-  }
-  while (!o.empty() && o.back() == '_') o.pop_back();
-  return o.empty() ? "x" : o;
+  return util::slug(s, "x");
 }
 
 std::vector<fs::path> subdirs(const fs::path& d) {
@@ -70,10 +62,7 @@ std::vector<fs::path> subdirs(const fs::path& d) {
 }
 
 std::string slurp(const fs::path& file) {
-  std::ifstream f(file, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  return util::tryReadFile(file.string()).value_or("");
 }
 
 const std::string kTime = "time t [s]";

@@ -7,6 +7,7 @@
 
 #include "results/names.hpp"
 #include "util/error.hpp"
+#include "util/file.hpp"
 
 namespace tras::results {
 namespace fs = std::filesystem;
@@ -38,12 +39,9 @@ nlohmann::json matrixJson(const Eigen::MatrixXd& M) {
 }
 
 nlohmann::json readJsonFile(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "", "cannot read the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  const std::string bytes = util::readFile(file.string());
   try {
-    return nlohmann::json::parse(ss.str());
+    return nlohmann::json::parse(bytes);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file.string(), "", std::string("expected JSON (") + e.what() + ")");
   }

@@ -9,6 +9,8 @@
 #include "results/names.hpp"
 #include "runtime/sha256.hpp"
 #include "util/error.hpp"
+#include "util/file.hpp"
+#include "util/time.hpp"
 
 #ifndef TRAS_VERSION
 #define TRAS_VERSION "0"
@@ -28,12 +30,7 @@ constexpr std::pair<RunKind, const char*> kKinds[] = {
     {RunKind::Compare, "compare"}};
 
 std::string utcIso() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char b[32];
-  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return b;
+  return util::isoUtc();
 }
 
 bool isReportOutput(const fs::path& rel) {
@@ -67,11 +64,7 @@ void listFiles(const fs::path& dir, Manifest& m) {
 }
 
 std::string text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "", "cannot read the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return util::readFile(file.string());
 }
 
 template <class T>

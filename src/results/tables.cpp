@@ -7,6 +7,7 @@
 #include "results/json_util.hpp"
 #include "results/names.hpp"
 #include "util/error.hpp"
+#include "util/format.hpp"
 
 namespace tras::results {
 namespace fs = std::filesystem;
@@ -15,9 +16,7 @@ using nlohmann::json;
 namespace {
 std::string fmt(double v, int prec = 2) {
   if (std::isnan(v)) return "–";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", prec, v);
-  return b;
+  return util::format("%.*f", prec, v);
 }
 
 const char* heading(const std::string& k) {
