@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/design_plant.hpp"
 #include "results/analysis_files.hpp"
 #include "results/closed_loop_run.hpp"
 #include "results/manifest.hpp"
@@ -66,7 +67,7 @@ void writeTuneManifest(const fs::path& dir, const config::CampaignFile& c) {
   results::Manifest m = results::newManifest(results::RunKind::Tune, c.name, std::move(in));
   m.campaign_copy = fs::path(c.file).filename().string();
   m.inputs.front().copy = m.campaign_copy;  // the campaign file, copied next to the journal
-  if (results::hasManifest(dir)) {  // a resumed run keeps its parts
+  if (results::hasManifest(dir)) {          // a resumed run keeps its parts
     const results::Manifest old = results::readManifest(dir);
     m.parts = old.parts;
   }

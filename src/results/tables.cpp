@@ -35,7 +35,10 @@ TextTable table3Text(const AssessmentTables& t) {
               {}};
   for (const auto& r : t.table3) {
     std::string k;
-    for (std::size_t i = 0; i < r.K.size(); ++i) k += (i ? " " : "") + fmt(r.K[i], 4);
+    for (std::size_t i = 0; i < r.K.size(); ++i) {
+      if (i) k += ' ';
+      k += fmt(r.K[i], 4);
+    }
     x.rows.push_back({r.plane, fmt(r.Q11, 3), fmt(r.R, 4), fmt(r.Q11 / r.R, 1), "[" + k + "]",
                       fmt(r.Ke, 4), fmt(r.paper_Q11, 3), fmt(r.paper_R, 2),
                       fmt(r.paper_Q11 / r.paper_R, 1)});
