@@ -187,7 +187,7 @@ TEST(Coupled, BadSpecsAreDesignErrors) {
     }
   };
   CoupledDesignSpec s = paperSpec();
-  s.B = s.B.leftCols(1);
+  s.B = s.B.leftCols(1).eval();  // .eval(): a block of itself would alias
   refused(s, "B must be");
   s = paperSpec();
   s.R(0, 0) = 0;
@@ -196,7 +196,7 @@ TEST(Coupled, BadSpecsAreDesignErrors) {
   s.integral = IntegralWeight::Explicit;
   refused(s, "q_i");
   s = paperSpec();
-  s.C = s.C.topRows(1);
+  s.C = s.C.topRows(1).eval();  // .eval(): as above
   refused(s, "C must be");
   s = paperSpec();
   s.B.col(1).setZero();  // the main rotor no longer acts: pitch not stabilisable
