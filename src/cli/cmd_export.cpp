@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/format.hpp"
 #include "export/formats.hpp"
 #include "util/error.hpp"
 
@@ -31,6 +32,7 @@ void writeText(const fs::path& p, const std::string& text) {
 }
 
 int runExport(const Options& o) {
+  requirePlainName(o.stem, "--name", /*allow_empty=*/true);
   std::vector<std::string> formats;
   std::stringstream ss(o.formats);
   for (std::string f; std::getline(ss, f, ',');) {
@@ -45,9 +47,10 @@ int runExport(const Options& o) {
   eo.thresholds = o.thresholds;
   eo.ccpidc_model = o.model;
   const exporter::GainSet s = exporter::fromSource(o.source, eo);
+  const std::string stem = o.stem.empty() ? s.gains.name : o.stem;
+  if (o.stem.empty()) requirePlainName(stem, "--name (default: the controller's name)");
   const fs::path dir(o.out);
   fs::create_directories(dir);
-  const std::string stem = o.stem.empty() ? s.gains.name : o.stem;
   const std::string checksum = exporter::toDocument(s).find("checksum")->find("value")->string;
   std::printf("export %s: %s (%s), Ts = %g s, checksum %s\n", s.gains.name.c_str(),
               s.gains.controller.c_str(), s.gains.structure.c_str(), s.gains.Ts, checksum.c_str());

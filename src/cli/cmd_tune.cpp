@@ -179,6 +179,7 @@ void printSummary(const config::CampaignFile& c, const engine::CampaignResult& r
 }
 
 int tune(const Options& o) {
+  requirePlainName(o.run_id, "--run", /*allow_empty=*/true);
   const config::CampaignFile c = engine::loadCampaign(o.campaign);
   const bool show = !o.quiet && isatty(STDERR_FILENO);
   Progress prog(c, show);

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "report/report.hpp"
+#include "util/error.hpp"
 
 namespace tras::cli {
 
@@ -32,6 +33,16 @@ void writeRunReport(const std::string& run_dir, bool quiet) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "warning: report not written: %s\n", e.what());
   }
+}
+
+void requirePlainName(const std::string& value, const std::string& option, bool allow_empty) {
+  if (value.empty() && allow_empty) return;
+  if (value.empty() || value.find_first_of("/\\") != std::string::npos ||
+      value.find("..") != std::string::npos)
+    throw InputError("", option,
+                     "expected a plain name (no '/', '\\' or '..': it names an entry inside the "
+                     "output directory); got '" +
+                         value + "'");
 }
 
 }  // namespace tras::cli

@@ -17,6 +17,12 @@ void printMatrix(const char* name, const Eigen::MatrixXd& M);
 /// "  name =" followed by all entries (column-major) on one line.
 void printRow(const char* name, const Eigen::MatrixXd& M);
 
+/// Refuses (InputError naming `option`) a value that names a file or folder inside an output
+/// directory but could leave it: containing '/', '\\' or "..", or empty when `allow_empty` is
+/// false.
+void requirePlainName(const std::string& value, const std::string& option,
+                      bool allow_empty = false);
+
 /// The end-of-run report (report.md, report.html, figures) of `run_dir`; a failure is a
 /// warning on stderr, never the command's failure. Prints the report path unless quiet.
 void writeRunReport(const std::string& run_dir, bool quiet);

@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "identify/simulate.hpp"
 #include "util/error.hpp"
@@ -116,8 +118,14 @@ Solved solveOnce(Setup& su, const DynamicFitOptions& o, const std::vector<std::s
   so.parameter_tolerance = 1e-10;
   so.gradient_tolerance = 1e-12;
   so.logging_type = ceres::SILENT;
+  std::string invalid;
+  if (!so.IsValid(&invalid))
+    throw InputError("", "dynamic", "solver options refused by Ceres: " + invalid);
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
+  // No model may be written from a solve that never started.
+  if (sum.iterations.empty())
+    throw std::runtime_error("dynamic fit: the solver did not run: " + sum.message);
   st.initial_cost = sum.initial_cost;
   st.cost = sum.final_cost;
   st.iterations = static_cast<int>(sum.iterations.size()) - 1;
@@ -196,6 +204,11 @@ DynamicFitResult fitDynamic(const model::IntecoParams<double>& base, const Serie
     }
     for (int i = 0; i < 6; ++i) su.cscale[i] = o.continuity_weight / std::max(stdev(col[i]), 1e-6);
   }
+  if (!(o.segment_s >= 2 * data.Ts))
+    throw InputError("", "dynamic.segment_s",
+                     "expected a segment of at least two samples (2 x Ts = " +
+                         std::to_string(2 * data.Ts) + " s), got " + std::to_string(o.segment_s) +
+                         " s");
   // Segments of about segment_s, the last one absorbing the remainder.
   const std::size_t seg =
       std::max<std::size_t>(10, static_cast<std::size_t>(std::lround(o.segment_s / data.Ts)));

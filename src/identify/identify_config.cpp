@@ -1,6 +1,8 @@
 #include "identify/identify_config.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <string>
 
 #include "config/node.hpp"
 #include "util/error.hpp"
@@ -66,6 +68,8 @@ DataSpec dataSpec(const Node& n) {
 }
 
 }  // namespace
+
+constexpr int kMaxThreads = 256;  // Ceres' worker pool; more only costs memory
 
 IdentifyConfig loadIdentifyConfig(const std::string& file) {
   const Node root = Node::loadFile(file);
@@ -148,7 +152,14 @@ IdentifyConfig loadIdentifyConfig(const std::string& file) {
     }
     if (dy.has("segment_s")) {
       c.fit.segment_s = dy["segment_s"].number();
-      if (!(c.fit.segment_s > 0)) dy["segment_s"].fail("expected a positive segment length (s)");
+      if (!(c.fit.segment_s > 0) || !std::isfinite(c.fit.segment_s))
+        dy["segment_s"].fail("expected a positive segment length (s)");
+      // The data's own step is known here only when resampling onto a given Ts; otherwise the
+      // fit checks it against the data (fitDynamic).
+      if (c.read.resample && c.read.Ts > 0 && c.fit.segment_s < 2 * c.read.Ts)
+        dy["segment_s"].fail("expected a segment of at least two samples (2 x Ts = " +
+                             std::to_string(2 * c.read.Ts) + " s), got " +
+                             std::to_string(c.fit.segment_s) + " s");
     }
     if (dy.has("substeps")) {
       c.fit.substeps = dy["substeps"].integer();
@@ -164,9 +175,21 @@ IdentifyConfig loadIdentifyConfig(const std::string& file) {
           c.fit.delay < c.fit.delay_min || c.fit.delay > c.fit.delay_max || c.fit.delay_max > 100)
         d.fail("expected 0 <= min <= initial <= max <= 100 (samples)");
     }
-    if (dy.has("continuity_weight")) c.fit.continuity_weight = dy["continuity_weight"].number();
-    if (dy.has("max_iterations")) c.fit.max_iterations = dy["max_iterations"].integer();
-    if (dy.has("threads")) c.fit.threads = std::max(1, dy["threads"].integer());
+    if (dy.has("continuity_weight")) {
+      c.fit.continuity_weight = dy["continuity_weight"].number();
+      if (!(c.fit.continuity_weight >= 0) || !std::isfinite(c.fit.continuity_weight))
+        dy["continuity_weight"].fail("expected a finite weight >= 0");
+    }
+    if (dy.has("max_iterations")) {
+      c.fit.max_iterations = dy["max_iterations"].integer();
+      if (c.fit.max_iterations < 1)
+        dy["max_iterations"].fail("expected at least 1 solver iteration");
+    }
+    if (dy.has("threads")) {
+      c.fit.threads = dy["threads"].integer();
+      if (c.fit.threads < 1 || c.fit.threads > kMaxThreads)
+        dy["threads"].fail("expected 1.." + std::to_string(kMaxThreads) + " solver threads");
+    }
     if (dy.has("covariance")) c.fit.covariance = dy["covariance"].boolean();
     if (dy.has("correlation_warning")) c.fit.correlation_warn = dy["correlation_warning"].number();
     if (dy.has("k_step")) {
@@ -199,7 +222,11 @@ IdentifyConfig loadIdentifyConfig(const std::string& file) {
       s["degree"].fail("expected a degree 1..7");
     if (s.has("monotone")) c.static_opt.monotone = s["monotone"].boolean();
     if (s.has("loss")) c.static_opt.loss = s["loss"].choice({"none", "huber", "cauchy", "soft_l1"});
-    if (s.has("loss_scale")) c.static_opt.loss_scale = s["loss_scale"].number();
+    if (s.has("loss_scale")) {
+      c.static_opt.loss_scale = s["loss_scale"].number();
+      if (!(c.static_opt.loss_scale > 0) || !std::isfinite(c.static_opt.loss_scale))
+        s["loss_scale"].fail("expected a positive residual scale (omit it for 1 % of the range)");
+    }
     if (s.has("use_in_model")) c.static_in_model = s["use_in_model"].boolean();
   }
   if (!c.dynamic && !c.has_static) root.fail("expected a 'dynamic' and/or a 'static' section");

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "util/error.hpp"
 
@@ -109,6 +111,8 @@ PolyFit fitPolynomial(const std::vector<double>& x, const std::vector<double>& y
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
+  if (sum.iterations.empty())  // never started (invalid options or problem): no fit to report
+    throw std::runtime_error("static fit '" + name + "': the solver did not run: " + sum.message);
   PolyFit f;
   f.name = name;
   f.coeffs.resize(n);

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <system_error>
+#include <unordered_set>
 
 namespace tras::runtime::json {
 namespace {
@@ -85,13 +86,13 @@ class Parser {
       ++p_;
       return true;
     }
+    std::unordered_set<std::string> seen;  // duplicate check in O(1) per key (init-time code)
     for (;;) {
       skipWs();
       if (p_ >= t_.size() || t_[p_] != '"') return bad("expected a string key");
       std::string key;
       if (!string(key)) return false;
-      for (const auto& m : v.object)
-        if (m.first == key) return bad("duplicate object key");
+      if (!seen.insert(key).second) return bad("duplicate object key");
       skipWs();
       if (p_ >= t_.size() || t_[p_] != ':') return bad("expected ':' after the key");
       ++p_;

@@ -19,6 +19,20 @@ int run(const std::string& args) {
 }
 const std::string kSrc = TRAS_SOURCE_DIR;
 
+// Runs `tras args`; returns the exit code and puts stderr into `err`.
+int runErr(const std::string& args, std::string& err) {
+  const fs::path log = fs::temp_directory_path() / ("tras_cli_err_" + std::to_string(getpid()));
+  const std::string cmd =
+      std::string(TRAS_BINARY) + " " + args + " > /dev/null 2> '" + log.string() + "'";
+  const int st = std::system(cmd.c_str());
+  std::ifstream f(log);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  err = ss.str();
+  fs::remove(log);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream f(p);
   std::stringstream ss;
@@ -169,6 +183,43 @@ TEST(Cli, TuneWritesRunRefusesExistingRunAndResumes) {
   EXPECT_EQ(slurp(dir / "best.json"), best);
 
   EXPECT_EQ(run(base + " --run nosuchrun --resume"), 2);  // no journal
+}
+
+// A run id or export name that could leave --out is refused before anything is written (exit 2,
+// the message names the option); plain names with dots are fine.
+TEST(Cli, RunIdAndExportNameStayInsideOut) {
+  const fs::path campaign = tinyCampaign("pso");
+  const fs::path root = campaign.parent_path() / "escape";
+  fs::remove_all(root);
+  const fs::path out = root / "a" / "b";
+  struct Case {
+    std::string args;
+    int code;
+    std::string fragment;
+  };
+  const std::string tune = "tune " + campaign.string() + " --quiet --out " + out.string();
+  const std::string exp = "export " + kSrc + "/scenarios/controllers/dilqrc_paper.yaml --out " +
+                          out.string() + " --format json";
+  const Case cases[] = {
+      {tune + " --run ../../x", 2, "--run: expected a plain name"},
+      {tune + " --run ..", 2, "--run: expected a plain name"},
+      {tune + " --run a/b", 2, "got 'a/b'"},
+      {tune + " --run /tmp/x", 2, "--run"},
+      {tune + " --run 'a\\b'", 2, "--run"},
+      {exp + " --name ../../x", 2, "--name: expected a plain name"},
+      {exp + " --name sub/x", 2, "got 'sub/x'"},
+      {exp + " --name ..", 2, "--name"},
+      {exp + " --name /tmp/x", 2, "--name"},
+  };
+  for (const Case& c : cases) {
+    std::string err;
+    EXPECT_EQ(runErr(c.args, err), c.code) << c.args;
+    EXPECT_NE(err.find(c.fragment), std::string::npos) << c.args << "\n" << err;
+  }
+  EXPECT_FALSE(fs::exists(root)) << "nothing may be written";
+  std::string err;
+  EXPECT_EQ(runErr(exp + " --name g.v1", err), 0) << err;
+  EXPECT_TRUE(fs::exists(out / "g.v1.json"));
 }
 
 TEST(Cli, TuneUnknownTunerIsBadInput) {

@@ -16,3 +16,5 @@ target_compile_definitions(identify_make_synthetic PRIVATE TRAS_SOURCE_DIR="${PR
 add_dependencies(identify_test_cli_identify tras)
 target_compile_definitions(identify_test_cli_identify PRIVATE TRAS_BINARY="$<TARGET_FILE:tras>")
 target_link_libraries(identify_test_cli_identify PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(identify_test_identify_config tras)
+target_compile_definitions(identify_test_identify_config PRIVATE TRAS_BINARY="$<TARGET_FILE:tras>")

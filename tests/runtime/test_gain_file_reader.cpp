@@ -69,6 +69,30 @@ TEST(StrictJson, RefusesMalformedInputWithLine) {
   EXPECT_FALSE(json::parse(deep + std::string(100, ']')).ok);
 }
 
+// 100 000 distinct keys are read, and the same with the last key repeated is refused at that key
+// (the duplicate check was quadratic: 72 s to refuse; a set makes it linear).
+TEST(StrictJson, ManyKeysAcceptedAndLateDuplicateRefused) {
+  constexpr int kKeys = 100000;
+  std::string t = "{";
+  for (int i = 0; i < kKeys; ++i)
+    t += "\"k" + std::to_string(i) + "\": " + std::to_string(i) + ",\n";
+  const std::string dup = t + "\"k99999\": 0}";
+  t += "\"last\": -1}";
+  const auto ok = json::parse(t);
+  ASSERT_TRUE(ok.ok) << ok.error;
+  ASSERT_EQ(ok.value.object.size(), static_cast<size_t>(kKeys + 1));
+  EXPECT_EQ(ok.value.find("k54321")->number, 54321.0);
+  EXPECT_EQ(ok.value.find("last")->number, -1.0);
+  const auto r = json::parse(dup);
+  ASSERT_FALSE(r.ok);
+  EXPECT_EQ(r.error, "duplicate object key");
+  EXPECT_EQ(r.line, kKeys + 1);
+  // Keys equal after unescaping are duplicates too.
+  const auto esc = json::parse(R"({"ab": 1, "a\u0062": 2})");
+  ASSERT_FALSE(esc.ok);
+  EXPECT_EQ(esc.error, "duplicate object key");
+}
+
 TEST(StrictJson, CanonicalFormIgnoresLayoutAndKeyOrder) {
   const auto a = json::parse("{\"b\": [1.0, 2e0], \"a\": {\"y\": true, \"x\": \"q\\\"\"}}");
   const auto b = json::parse("{ \"a\" : { \"x\":\"q\\\"\", \"y\":true }, \"b\":[1,2] }");
