@@ -253,6 +253,35 @@ std::vector<double> frequencyGrid(const std::vector<Feature>& feats, double Ts) 
   return w;
 }
 
+/// True if the transfer has a pole exactly at s = lambda (0 continuous, 1 discrete) that the
+/// nonzero pattern of the realization shows, whatever rounding makes of L there: a state that is
+/// a 1 x 1 diagonal block of A's block-triangular form (its own strongly connected component in
+/// the graph "x_j drives x_i" of A's off-diagonal nonzeros) with A(i, i) == lambda exactly
+/// (an integrator x_a' = r - y, or x_a[k+1] = x_a[k] + Ts e[k]), driven by the input and seen by
+/// the output through that graph. (Generic: a transmission zero cancelling it exactly is missed.)
+bool structuralPoleAt(const Model& m, double lambda) {
+  const Eigen::Index n = m.A.rows();
+  if (n == 0) return false;
+  // reach(i, j): a path j -> ... -> i of length >= 1 (Warshall's transitive closure).
+  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> reach(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) reach(i, j) = i != j && m.A(i, j) != 0.0;
+  for (Eigen::Index k = 0; k < n; ++k)
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (reach(i, k))
+        for (Eigen::Index j = 0; j < n; ++j) reach(i, j) = reach(i, j) || reach(k, j);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (m.A(i, i) != lambda || reach(i, i)) continue;  // reach(i, i): on a cycle, not 1 x 1
+    bool driven = false, seen = false;
+    for (Eigen::Index k = 0; k < n && !driven; ++k)
+      driven = (k == i || reach(i, k)) && m.B.row(k).cwiseAbs().maxCoeff() > 0.0;
+    for (Eigen::Index l = 0; l < n && !seen; ++l)
+      seen = (l == i || reach(l, i)) && m.C.col(l).cwiseAbs().maxCoeff() > 0.0;
+    if (driven && seen) return true;
+  }
+  return false;
+}
+
 double phaseMarginOf(cd L) {
   double pm = 180.0 + std::arg(L) * 180.0 / kPi;  // (0, 360]
   pm = std::fmod(pm + 180.0, 360.0);
@@ -357,8 +386,9 @@ Margins margin(const MatrixXd& A, const MatrixXd& B, const MatrixXd& C, const Ma
     }
   };
 
-  // Exactly real points: zero frequency and (discrete) the Nyquist frequency.
-  addGm(ev.dc()(0, 0), 0.0);
+  // Exactly real points: zero frequency (unless a pole sits there: |L| is infinite, no phase
+  // crossover, even when rounding makes L(0) finite) and (discrete) the Nyquist frequency.
+  if (!structuralPoleAt(m, Ts > 0.0 ? 1.0 : 0.0)) addGm(ev.dc()(0, 0), 0.0);
   if (Ts > 0.0) addGm(ev.atPoint(cd(-1.0))(0, 0), kPi / Ts);
 
   auto fGain = [&](double u) { return std::log(mag(std::exp(u))); };
@@ -413,7 +443,7 @@ double bandwidth(const MatrixXd& A, const MatrixXd& B, const MatrixXd& C, const 
   }
   const Evaluator ev(m, Ts);
   const double g0 = std::abs(ev.dc()(0, 0));
-  if (!std::isfinite(g0)) return kNaN;
+  if (!std::isfinite(g0) || structuralPoleAt(m, Ts > 0.0 ? 1.0 : 0.0)) return kNaN;
   if (g0 == 0.0) return kInf;
   const double target = g0 * std::pow(10.0, db_drop / 20.0);
   std::vector<double> w = frequencyGrid(features(m, Ts), Ts);

@@ -226,7 +226,14 @@ PlaneAnalysis analyzePlane(const PlaneDesign& d) {
   const AugmentedPlant ap = augmentIntegrator(d.spec.A, d.spec.B, d.spec.C.topRows(1));
   a.margins_state_feedback = margin(ap.A, ap.B, d.K_aug, MatrixXd::Zero(1, 1));
   if (a.stable) {
-    a.bandwidth = bandwidth(cl.A, cl.B, cl.C, cl.D);
+    // r -> y1 of Eq. 28 equals that of the n+1-state LQI loop (the observer error is not
+    // driven by r), which stays well conditioned when the observer gain L is large.
+    const Eigen::Index n = d.spec.A.rows();
+    const MatrixXd A_lqi = ap.A - ap.B * d.K_aug;
+    MatrixXd B_r = MatrixXd::Zero(n + 1, 1), C_y = MatrixXd::Zero(1, n + 1);
+    B_r(n, 0) = 1.0;
+    C_y.leftCols(n) = d.spec.C.topRows(1);
+    a.bandwidth = bandwidth(A_lqi, B_r, C_y, MatrixXd::Zero(1, 1));
     a.step = stepinfo(cl.A, cl.B, cl.C, cl.D);
   } else {
     a.bandwidth = std::numeric_limits<double>::quiet_NaN();

@@ -1,5 +1,5 @@
 // Loader and comparison helpers for the GNU Octave oracle vectors under tests/oracle/
-// (gen_riccati.m, gen_place_c2d.m, gen_closed_loop.m, ...).
+// (gen_riccati.m, gen_place_c2d.m, gen_closed_loop.m, gen_margin.m, ...).
 #pragma once
 
 #include <Eigen/Dense>
@@ -93,6 +93,10 @@ inline const File& riccati() {
 }
 inline const File& placeC2d() {
   static const File f(TRAS_SOURCE_DIR "/tests/oracle/place_c2d_vectors.txt");
+  return f;
+}
+inline const File& margins() {
+  static const File f(TRAS_SOURCE_DIR "/tests/oracle/margin_vectors.txt");
   return f;
 }
 inline const File& closedLoop() {
