@@ -20,3 +20,5 @@ target_link_libraries(identify_test_cli_identify PRIVATE nlohmann_json::nlohmann
 add_executable(identify_make_mat_v5_fixtures make_mat_v5_fixtures.cpp)
 target_link_libraries(identify_make_mat_v5_fixtures PRIVATE ZLIB::ZLIB)
 target_include_directories(identify_make_mat_v5_fixtures PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(identify_test_identify_config tras)
+target_compile_definitions(identify_test_identify_config PRIVATE TRAS_BINARY="$<TARGET_FILE:tras>")
