@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/design_plant.hpp"
 #include "results/analysis_files.hpp"
 #include "results/closed_loop_run.hpp"
 #include "results/manifest.hpp"
