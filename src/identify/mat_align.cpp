@@ -2,20 +2,13 @@
 // are aligned on the common time range by exact sample matching.
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "identify/series.hpp"
 #include "util/error.hpp"
+#include "util/format.hpp"
 
 namespace tras::identify {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 double medianStep(const std::vector<double>& t) {
   std::vector<double> d(t.size() - 1);
@@ -31,9 +24,10 @@ void checkTime(const std::string& file, const TimeGroup& g) {
                      "expected at least 3 samples, got " + std::to_string(g.t.size()));
   for (std::size_t k = 0; k < g.t.size(); ++k)
     if (!std::isfinite(g.t[k]) || (k > 0 && !(g.t[k] > g.t[k - 1])))
-      throw InputError(file, "time '" + g.source + "', sample " + std::to_string(k),
-                       "expected finite, strictly increasing time, got " + num(g.t[k]) + " s" +
-                           (k > 0 ? " after " + num(g.t[k - 1]) + " s" : std::string()));
+      throw InputError(
+          file, "time '" + g.source + "', sample " + std::to_string(k),
+          "expected finite, strictly increasing time, got " + util::messageNumber(g.t[k]) + " s" +
+              (k > 0 ? " after " + util::messageNumber(g.t[k - 1]) + " s" : std::string()));
 }
 
 }  // namespace
@@ -59,7 +53,8 @@ void alignTimeGroups(Series& s, const std::vector<TimeGroup>& groups) {
   double from = -1e300, to = 1e300;
   for (const auto& g : groups) from = std::max(from, g.t.front()), to = std::min(to, g.t.back());
   auto range = [](const TimeGroup& g) {
-    return "'" + g.source + "' covers [" + num(g.t.front()) + ", " + num(g.t.back()) + "] s";
+    return "'" + g.source + "' covers [" + util::messageNumber(g.t.front()) + ", " +
+           util::messageNumber(g.t.back()) + "] s";
   };
   if (from > to + tol) {
     std::string r;
@@ -72,12 +67,14 @@ void alignTimeGroups(Series& s, const std::vector<TimeGroup>& groups) {
   auto differ = [&](const TimeGroup& g, const TimeGroup& other, double at, double got) {
     const double Tg = medianStep(g.t), To = medianStep(other.t);
     const std::string why = std::abs(Tg - To) > tol
-                                ? "a different sample time (" + num(Tg) + " s vs " + num(To) + " s)"
+                                ? "a different sample time (" + util::messageNumber(Tg) + " s vs " +
+                                      util::messageNumber(To) + " s)"
                                 : "an offset that is not a whole number of samples";
     throw InputError(f, "time '" + g.source + "' vs '" + other.source + "'",
-                     "the samples do not match (where '" + other.source + "' has t = " + num(at) +
-                         " s, '" + g.source + "' has " + num(got) +
-                         " s; tolerance 1e-9 Ts = " + num(tol) + " s): " + why +
+                     "the samples do not match (where '" + other.source +
+                         "' has t = " + util::messageNumber(at) + " s, '" + g.source + "' has " +
+                         util::messageNumber(got) +
+                         " s; tolerance 1e-9 Ts = " + util::messageNumber(tol) + " s): " + why +
                          "; resample the log onto one grid before identifying");
   };
   std::vector<std::size_t> i0(groups.size()), n(groups.size());

@@ -4,24 +4,17 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <sstream>
 
 #include "config/csv.hpp"
 #include "util/error.hpp"
+#include "util/format.hpp"
 
 namespace tras::identify {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 std::string where(int sig, std::size_t k, const Series& s) {
   std::string w = std::string("signal '") + signalName(sig) + "', sample " + std::to_string(k);
-  if (k < s.t.size()) w += " (t = " + num(s.t[k]) + " s)";
+  if (k < s.t.size()) w += " (t = " + util::messageNumber(s.t[k]) + " s)";
   return w;
 }
 
@@ -92,16 +85,17 @@ void checkSeries(Series& s, const ReadOptions& o, std::vector<std::string>& warn
   for (std::size_t k = 0; k < s.t.size(); ++k)
     if (!std::isfinite(s.t[k]))
       throw InputError(f, "time, sample " + std::to_string(k),
-                       "expected a finite time, got " + num(s.t[k]));
+                       "expected a finite time, got " + util::messageNumber(s.t[k]));
   for (int i = 0; i < kSignals; ++i)
     for (std::size_t k = 0; k < s.s[i].size(); ++k)
       if (!std::isfinite(s.s[i][k]))
-        throw InputError(f, where(i, k, s), "expected a finite value, got " + num(s.s[i][k]));
+        throw InputError(f, where(i, k, s),
+                         "expected a finite value, got " + util::messageNumber(s.s[i][k]));
   for (std::size_t k = 1; k < s.t.size(); ++k)
     if (!(s.t[k] > s.t[k - 1]))
       throw InputError(f, "time, sample " + std::to_string(k),
-                       "expected strictly increasing time, got " + num(s.t[k - 1]) + " then " +
-                           num(s.t[k]) + " s");
+                       "expected strictly increasing time, got " + util::messageNumber(s.t[k - 1]) +
+                           " then " + util::messageNumber(s.t[k]) + " s");
   std::vector<double> dt(s.t.size() - 1);
   for (std::size_t k = 1; k < s.t.size(); ++k) dt[k - 1] = s.t[k] - s.t[k - 1];
   std::vector<double> sorted = dt;
@@ -114,7 +108,7 @@ void checkSeries(Series& s, const ReadOptions& o, std::vector<std::string>& warn
   if (o.resample) {
     const double Ts = o.Ts > 0 ? o.Ts : med;
     if (!uniform || std::abs(Ts - med) > 1e-9) {
-      warnings.push_back(f + ": resampled onto a uniform grid, Ts = " + num(Ts) +
+      warnings.push_back(f + ": resampled onto a uniform grid, Ts = " + util::messageNumber(Ts) +
                          " s (linear interpolation)");
       resampleOnto(s, Ts);
     }
@@ -122,8 +116,8 @@ void checkSeries(Series& s, const ReadOptions& o, std::vector<std::string>& warn
   } else {
     if (!uniform)
       throw InputError(f, "time, sample " + std::to_string(bad),
-                       "expected uniform sampling (median step " + num(med) +
-                           " s), got a step of " + num(dt[bad - 1]) +
+                       "expected uniform sampling (median step " + util::messageNumber(med) +
+                           " s), got a step of " + util::messageNumber(dt[bad - 1]) +
                            " s; set 'resample: true' to interpolate");
     s.Ts = std::round(med * 1e9) / 1e9;  // e.g. 0.0099999999999998 from printed times -> 0.01
   }
@@ -138,7 +132,7 @@ void checkSeries(Series& s, const ReadOptions& o, std::vector<std::string>& warn
     for (std::size_t k = 0; k < s.s[i].size(); ++k)
       if (std::abs(s.s[i][k]) > lim[i])
         throw InputError(f, where(i, k, s),
-                         "value " + num(s.s[i][k]) + " out of range: " + hint[i]);
+                         "value " + util::messageNumber(s.s[i][k]) + " out of range: " + hint[i]);
   for (int i : {kWh, kWv}) {
     if (s.s[i].empty()) continue;
     const double m = maxAbs(s.s[i]);
@@ -146,14 +140,14 @@ void checkSeries(Series& s, const ReadOptions& o, std::vector<std::string>& warn
       std::size_t k = 0;
       while (std::abs(s.s[i][k]) <= 20000) ++k;
       throw InputError(f, where(i, k, s),
-                       "value " + num(s.s[i][k]) +
+                       "value " + util::messageNumber(s.s[i][k]) +
                            " rpm is beyond any TRAS rotor (|w| < 10000 rpm); wrong unit?");
     }
     const int u = i == kWh ? kUh : kUv;
     if (m > 0 && m < 1000 && !s.s[u].empty() && maxAbs(s.s[u]) > 0.2)
       warnings.push_back(
-          f + ": signal '" + signalName(i) + "' reaches only " + num(m) + " with |" +
-          signalName(u) + "| up to " + num(maxAbs(s.s[u])) +
+          f + ": signal '" + signalName(i) + "' reaches only " + util::messageNumber(m) +
+          " with |" + signalName(u) + "| up to " + util::messageNumber(maxAbs(s.s[u])) +
           ": looks like rad/s, expected rpm (rad/s -> rpm: scale 9.549296585513721)");
   }
 }

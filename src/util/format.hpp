@@ -26,4 +26,10 @@ inline std::string format(const char* fmt, ...) {
   return s;
 }
 
+/// `v` with up to 10 significant digits ("%.10g", as an ostream of precision 10 prints it): the
+/// numbers quoted in messages.
+inline std::string messageNumber(double v) {
+  return format("%.10g", v);
+}
+
 }  // namespace tras::util
