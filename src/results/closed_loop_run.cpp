@@ -116,12 +116,7 @@ void writeClosedLoopRun(const fs::path& dir, const ClosedLoopRecord& r,
   j["wall_time_s"] = r.wall_time_s;
   writeJsonFile(dir / file::kMetricsJson, j);
   writeMetricsCsv(dir / file::kMetricsCsv, r);
-  std::vector<InputFile> in;
-  for (const auto& [role, path] : inputs) {
-    in.push_back(hashInput(role, path));
-    in.back().copy = copyInput(path, dir);
-  }
-  Manifest m = newManifest(RunKind::SimulateClosedLoop, r.scenario, std::move(in));
+  Manifest m = newManifest(RunKind::SimulateClosedLoop, r.scenario, recordInputs(inputs, dir));
   m.controller_kind = r.controller_kind;
   writeManifest(dir, std::move(m));
 }

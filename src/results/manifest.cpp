@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "results/json_util.hpp"
 #include "results/names.hpp"
 #include "runtime/sha256.hpp"
 #include "util/error.hpp"
@@ -92,6 +93,16 @@ std::optional<RunKind> parseKind(const std::string& name) {
 
 InputFile hashInput(const std::string& role, const std::string& path) {
   return {role, path, runtime::sha256_hex(text(path)), ""};
+}
+
+std::vector<InputFile> recordInputs(const std::vector<std::pair<std::string, std::string>>& inputs,
+                                    const std::filesystem::path& dir) {
+  std::vector<InputFile> in;
+  for (const auto& [role, path] : inputs) {
+    in.push_back(hashInput(role, path));
+    in.back().copy = copyInput(path, dir);
+  }
+  return in;
 }
 
 Manifest newManifest(RunKind kind, const std::string& name, std::vector<InputFile> inputs) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tras::results {
@@ -24,6 +25,9 @@ struct InputFile {
 
 /// Hashes `path` (an InputError if it cannot be read).
 InputFile hashInput(const std::string& role, const std::string& path);
+/// hashInput for each (role, path) of `inputs`, each copied into `dir`'s inputs folder (copy set).
+std::vector<InputFile> recordInputs(const std::vector<std::pair<std::string, std::string>>& inputs,
+                                    const std::filesystem::path& dir);
 
 struct Manifest {
   std::string format;  ///< "tras-run/1"

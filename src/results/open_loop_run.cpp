@@ -76,12 +76,7 @@ OpenLoopSummary writeOpenLoopRun(const fs::path& dir, OpenLoopSummary s, const s
   for (int b = 0; b < 4; ++b) j["samples_at_limit"][kLimitNames[b]] = s.samples_at_limit[b];
   j["wall_time_s"] = s.wall_time_s;
   writeJsonFile(dir / file::kSummary, j);
-  std::vector<InputFile> in;
-  for (const auto& [role, path] : inputs) {
-    in.push_back(hashInput(role, path));
-    in.back().copy = copyInput(path, dir);
-  }
-  writeManifest(dir, newManifest(RunKind::SimulateOpenLoop, s.scenario, std::move(in)));
+  writeManifest(dir, newManifest(RunKind::SimulateOpenLoop, s.scenario, recordInputs(inputs, dir)));
   return s;
 }
 
