@@ -69,8 +69,9 @@ std::string summaryOf(const runtime::GainFile& f) {
           std::snprintf(b, sizeof b, "%.4g", x->number);
           return std::string(b);
         };
-        o << "  analysis " << l.find("name")->string << ": spectral radius "
-          << g("spectral_radius");
+        const Value* name = l.find("name");  // the loader refuses a loop without one
+        o << "  analysis " << (name && name->isString() ? name->string : "?")
+          << ": spectral radius " << g("spectral_radius");
         if (l.find("gain_margin_db"))
           o << ", GM " << g("gain_margin_db") << " dB, PM " << g("phase_margin_deg")
             << " deg (sampled loop)\n";

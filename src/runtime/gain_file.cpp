@@ -334,10 +334,19 @@ GainFile content(const Value& doc, const LoadOptions& o) {
   for (const char* key : {"analysis", "provenance"})
     if (!member(doc, "", key).isObject()) fail(key, "expected an object");
   // The stored sampled closed loops must be stable (LoadOptions::accept_unstable overrides).
-  if (const Value* loops = member(doc, "", "analysis").find("loops"); loops && loops->isArray()) {
+  // Every stored loop is an object with a name and its sampled eigenvalues (a re-signed file
+  // with a loop that is a number, or without a name, is corrupt: refused here, never a crash in
+  // a reader of the analysis).
+  if (const Value* loops = member(doc, "", "analysis").find("loops")) {
+    if (!loops->isArray()) fail("analysis.loops", "expected an array of loop objects");
     for (std::size_t i = 0; i < loops->array.size(); ++i) {
+      const std::string at = "analysis.loops[" + std::to_string(i) + "]";
+      if (!loops->array[i].isObject()) fail(at, "expected an object");
+      const Value* name = loops->array[i].find("name");
+      if (!name || !name->isString() || name->string.empty())
+        fail(at + ".name", "expected a non-empty string");
       const Value* ev = loops->array[i].find("eigenvalues_sampled");
-      if (!ev || !ev->isArray()) continue;
+      if (!ev || !ev->isArray()) fail(at + ".eigenvalues_sampled", "expected an array");
       for (const Value& z : ev->array) {
         if (!z.isArray() || z.array.size() != 2 || !z.array[0].isNumber() || !z.array[1].isNumber())
           fail("analysis.loops[" + std::to_string(i) + "].eigenvalues_sampled",

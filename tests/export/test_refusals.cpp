@@ -176,6 +176,43 @@ TEST_F(GainFileRefusal, NothingIsAppliedWhenALaterBlockFails) {
   std::filesystem::remove_all(dir);
 }
 
+// A re-signed file whose stored analysis is malformed — a loop without a name, or a loop that is
+// not an object — is refused by the loader, naming the field (tras verify crashed on both).
+TEST_F(GainFileRefusal, MalformedStoredAnalysisLoops) {
+  const std::string& t = text();
+  const auto loops = t.find("\"loops\"");
+  ASSERT_NE(loops, std::string::npos);
+  std::string no_name = t;
+  const auto name = no_name.find("\"name\"", loops);
+  ASSERT_NE(name, std::string::npos);
+  no_name.replace(name, 6, "\"nome\"");
+  auto r = parseGainFile(resigned(no_name));
+  ASSERT_FALSE(r.status.ok);
+  EXPECT_EQ(r.status.field, "analysis.loops[0].name") << r.status.message();
+  EXPECT_NE(r.status.reason.find("non-empty string"), std::string::npos) << r.status.message();
+  // The first loop object replaced by a number.
+  const auto open = t.find('{', t.find('[', loops));
+  std::size_t close = open;
+  for (int depth = 0; close < t.size(); ++close) {
+    depth += t[close] == '{' ? 1 : t[close] == '}' ? -1 : 0;
+    if (depth == 0) break;
+  }
+  ASSERT_LT(close, t.size());
+  std::string number = t;
+  number.replace(open, close - open + 1, "42");
+  r = parseGainFile(resigned(number));
+  ASSERT_FALSE(r.status.ok);
+  EXPECT_EQ(r.status.field, "analysis.loops[0]") << r.status.message();
+  EXPECT_NE(r.status.reason.find("expected an object"), std::string::npos) << r.status.message();
+  // loops itself not an array.
+  std::string scalar = t;
+  const auto arr = scalar.find('[', loops);
+  scalar.replace(loops, arr - loops, "\"loops\": 7, \"was_loops\": ");
+  r = parseGainFile(resigned(scalar));
+  ASSERT_FALSE(r.status.ok);
+  EXPECT_EQ(r.status.field, "analysis.loops") << r.status.message();
+}
+
 TEST_F(GainFileRefusal, UnsafeGainsAreRefusedUnlessForced) {
   tras::exporter::ExportOptions o;
   o.thresholds.min_gain_margin_db = 60;  // no design has 60 dB
