@@ -24,6 +24,19 @@ double parseNumber(const std::string& tok, const std::string& path, const std::s
 /// Rows separated by `rowsep`, entries by ',' into v.rows, v.cols, v.values (row-major).
 void parseMatrix(const std::string& body, char rowsep, Variable& v, const std::string& path);
 
+/// Names with units of a block's states, measured outputs and inputs (as the JSON block lists).
+std::vector<std::string> stateNames(const std::string& block);
+std::vector<std::string> outputNames(const runtime::DilqrcBlock& b);
+std::vector<std::string> inputNames(const runtime::DilqrcBlock& b);
+
+/// The first line of the .m script's code section (after every variable): readM stops there and
+/// verify() checks the section equals mCode() of the blocks read.
+inline constexpr const char* kMCodeMarker = "%% ---- tras-kit code";
+/// The .m code section for the DILQRC blocks with these variable suffixes ("_h", "_v" or ""):
+/// closed-loop and controller matrices by plain matrix algebra, and `ss` objects when the
+/// Control System Toolbox or Octave's control package is there. Empty for no blocks.
+std::string mCode(const std::vector<std::string>& suffixes);
+
 /// The readers of the derived formats (InputError naming the file on anything unexpected).
 std::vector<Variable> readM(const std::string& path);
 std::vector<Variable> readH(const std::string& path);

@@ -6,7 +6,40 @@
 #include "export/format_detail.hpp"
 
 namespace tras::exporter {
+namespace detail {
+
+std::vector<std::string> stateNames(const std::string& block) {
+  std::vector<std::string> h = {"alpha_h [rad]", "S_h [angular momentum, model units]",
+                                "rotor_h [rpm (inteco) or I_h*w_h (paper)]"};
+  std::vector<std::string> v = {"alpha_v [rad]", "S_v [angular momentum, model units]",
+                                "rotor_v [rpm (inteco) or I_v*w_v (paper)]"};
+  if (block == "horizontal") return h;
+  if (block == "vertical") return v;
+  h.insert(h.end(), v.begin(), v.end());
+  return h;
+}
+std::vector<std::string> outputNames(const runtime::DilqrcBlock& b) {
+  if (b.name == "horizontal")
+    return b.ny == 1 ? std::vector<std::string>{"alpha_h [rad]"}
+                     : std::vector<std::string>{"alpha_h [rad]", "w_h [rpm]"};
+  if (b.name == "vertical")
+    return b.ny == 1 ? std::vector<std::string>{"alpha_v [rad]"}
+                     : std::vector<std::string>{"alpha_v [rad]", "w_v [rpm]"};
+  if (b.ny == 2) return {"alpha_h [rad]", "alpha_v [rad]"};
+  return {"alpha_h [rad]", "alpha_v [rad]", "w_h [rpm]", "w_v [rpm]"};
+}
+std::vector<std::string> inputNames(const runtime::DilqrcBlock& b) {
+  if (b.name == "horizontal") return {"u_h [1]"};
+  if (b.name == "vertical") return {"u_v [1]"};
+  return {"u_h [1]", "u_v [1]"};
+}
+
+}  // namespace detail
+
 namespace {
+using detail::inputNames;
+using detail::outputNames;
+using detail::stateNames;
 using runtime::json::Value;
 
 // ---- document construction -------------------------------------------------------------------
@@ -74,32 +107,6 @@ Value strings(const std::vector<std::string>& s) {
 }
 
 constexpr double kBig = 1e9, kOff = 1e6;
-
-std::vector<std::string> stateNames(const std::string& block) {
-  std::vector<std::string> h = {"alpha_h [rad]", "S_h [angular momentum, model units]",
-                                "rotor_h [rpm (inteco) or I_h*w_h (paper)]"};
-  std::vector<std::string> v = {"alpha_v [rad]", "S_v [angular momentum, model units]",
-                                "rotor_v [rpm (inteco) or I_v*w_v (paper)]"};
-  if (block == "horizontal") return h;
-  if (block == "vertical") return v;
-  h.insert(h.end(), v.begin(), v.end());
-  return h;
-}
-std::vector<std::string> outputNames(const runtime::DilqrcBlock& b) {
-  if (b.name == "horizontal")
-    return b.ny == 1 ? std::vector<std::string>{"alpha_h [rad]"}
-                     : std::vector<std::string>{"alpha_h [rad]", "w_h [rpm]"};
-  if (b.name == "vertical")
-    return b.ny == 1 ? std::vector<std::string>{"alpha_v [rad]"}
-                     : std::vector<std::string>{"alpha_v [rad]", "w_v [rpm]"};
-  if (b.ny == 2) return {"alpha_h [rad]", "alpha_v [rad]"};
-  return {"alpha_h [rad]", "alpha_v [rad]", "w_h [rpm]", "w_v [rpm]"};
-}
-std::vector<std::string> inputNames(const runtime::DilqrcBlock& b) {
-  if (b.name == "horizontal") return {"u_h [1]"};
-  if (b.name == "vertical") return {"u_v [1]"};
-  return {"u_h [1]", "u_v [1]"};
-}
 
 Value blockValue(const runtime::DilqrcBlock& b) {
   Value o = obj();

@@ -20,7 +20,7 @@ void writeMat(const GainSet& s, const std::string& path) {
   header.resize(std::min<std::size_t>(header.size(), 116));
   mat_t* m = Mat_CreateVer(path.c_str(), header.c_str(), MAT_FT_MAT5);
   if (!m) throw InputError(path, "", "cannot create the .mat file");
-  for (const Variable& v : variables(s.gains, cs)) {
+  for (const Variable& v : fileVariables(s, cs)) {
     matvar_t* var = nullptr;
     std::vector<double> colmajor;
     std::string text = v.text;

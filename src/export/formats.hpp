@@ -30,8 +30,15 @@ std::string toJson(const GainSet& s);
 /// The documented variables for the gains in `g` (checksum = the JSON file's), in file order,
 /// ending with variables_sha256 over all the others (variablesChecksum()).
 std::vector<Variable> variables(const runtime::GainFile& g, const std::string& json_checksum);
+/// The design section of the .m and .mat, after variables(): per DILQRC block (suffix as there)
+/// the continuous design model, weights, observer, the model sampled at Ts, the tracked rows and
+/// the runtime's integrator gains per saturation pattern (from s.design), ending with
+/// design_sha256 over them. Empty for a CCPIDC. Names variables() already defines are left out.
+std::vector<Variable> designVariables(const GainSet& s);
+/// What the .m and .mat hold: variables(s.gains, json_checksum) then designVariables(s).
+std::vector<Variable> fileVariables(const GainSet& s, const std::string& json_checksum);
 /// SHA-256 (hex) over "name=rows,cols:v,v,...;\n" (row-major, shortest round-trip numbers) or
-/// "name='text';\n" for every variable except variables_sha256, in order.
+/// "name='text';\n" for every variable except variables_sha256 and design_sha256, in order.
 std::string variablesChecksum(const std::vector<Variable>& vars);
 
 std::string toMScript(const GainSet& s);

@@ -12,6 +12,7 @@
 
 #include "config/design_file.hpp"
 #include "config/scenario.hpp"
+#include "control/c2d.hpp"
 #include "engine/controller.hpp"
 #include "engine/loop_analysis.hpp"
 #include "results/journal.hpp"
@@ -130,6 +131,103 @@ std::vector<std::string> campaignScenarios(const fs::path& dir) {
   return out;
 }
 
+const char* observerKind(control::ObserverSpec::Kind k) {
+  switch (k) {
+    case control::ObserverSpec::Kind::Factor:
+      return "factor";
+    case control::ObserverSpec::Kind::Poles:
+      return "poles";
+    case control::ObserverSpec::Kind::Kalman:
+      break;
+  }
+  return "kalman";
+}
+
+/// The runtime's tabulated Γ_S for the saturation patterns 1 .. 2^NU − 1 (empty if the block's
+/// gains are not valid for the runtime step).
+template <int NX, int NU, int NY>
+std::vector<Eigen::MatrixXd> runtimeGammas(const runtime::DilqrcBlock& b) {
+  runtime::DilqrcGains<NX, NU, NY> g;
+  if (!runtime::toGains(b, g, "block").ok) return {};
+  const runtime::Dilqrc<NX, NU, NY> c(g);
+  std::vector<Eigen::MatrixXd> out;
+  for (std::uint32_t p = 1; p < c.kPatterns; ++p) {
+    Eigen::MatrixXd m(NU, NU);
+    for (int i = 0; i < NU; ++i)
+      for (int j = 0; j < NU; ++j)
+        m(i, j) = c.gamma(p)[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+    out.push_back(m);
+  }
+  return out;
+}
+
+std::vector<Eigen::MatrixXd> runtimeGammas(const runtime::DilqrcBlock& b) {
+  if (b.nx == 3 && b.nu == 1 && b.ny == 1) return runtimeGammas<3, 1, 1>(b);
+  if (b.nx == 3 && b.nu == 1 && b.ny == 2) return runtimeGammas<3, 1, 2>(b);
+  if (b.nx == 6 && b.nu == 2 && b.ny == 2) return runtimeGammas<6, 2, 2>(b);
+  if (b.nx == 6 && b.nu == 2 && b.ny == 4) return runtimeGammas<6, 2, 4>(b);
+  return {};
+}
+
+/// What the plane and the coupled design share: the model, its ZOH at the block's Ts, the
+/// observer and the runtime's integrator gains.
+PlaneDesign designOf(const runtime::DilqrcBlock& b, const std::string& plant_source,
+                     const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
+                     const Eigen::MatrixXd& D, const control::ObserverSpec& obs,
+                     const Eigen::MatrixXd& L) {
+  PlaneDesign p;
+  p.name = b.name;
+  p.plant_source = plant_source;
+  p.A = A, p.B = B, p.C = C;
+  p.D = D.size() ? D : Eigen::MatrixXd::Zero(C.rows(), B.cols());
+  p.L = L;
+  p.observer = observerKind(obs.kind);
+  if (obs.kind == control::ObserverSpec::Kind::Factor) p.observer_factor = obs.factor;
+  if (obs.kind == control::ObserverSpec::Kind::Poles) p.observer_poles = obs.poles;
+  if (obs.kind == control::ObserverSpec::Kind::Kalman) p.Qn = obs.Qn, p.Rn = obs.Rn;
+  // As the engine's sampled loop: c2d of (A, B, C) by ZOH (D does not enter Ad, Bd).
+  const control::DiscreteStateSpace d = control::c2d(A, B, C, Eigen::MatrixXd(), b.Ts);
+  p.Ad = d.A, p.Bd = d.B, p.Cd = d.C, p.Dd = p.D;
+  p.Gamma_S = runtimeGammas(b);
+  return p;
+}
+
+const char* integralKind(control::IntegralWeight w) {
+  return w == control::IntegralWeight::Paper ? "paper" : "explicit";
+}
+
+/// The designs behind the built blocks (same order).
+std::vector<PlaneDesign> designsOf(const engine::BuiltController& built,
+                                   const std::vector<std::string>& plant_sources) {
+  std::vector<PlaneDesign> out;
+  const auto source = [&](std::size_t i) {
+    return i < plant_sources.size() ? plant_sources[i] : std::string();
+  };
+  if (built.coupled) {
+    const control::CoupledDesign& d = *built.coupled;
+    const control::CoupledDesignSpec& s = d.spec;
+    PlaneDesign p =
+        designOf(built.blocks.at(0), source(0), s.A, s.B, s.C, Eigen::MatrixXd(), s.observer, d.L);
+    p.Q = s.Q, p.R = s.R;
+    const Eigen::Index m = s.B.cols();
+    p.Qi = d.Q_aug.bottomRightCorner(m, m);
+    p.integral = integralKind(s.integral);
+    out.push_back(std::move(p));
+    return out;
+  }
+  for (std::size_t i = 0; i < built.designs.size() && i < built.blocks.size(); ++i) {
+    const control::PlaneDesign& d = built.designs[i];
+    const control::PlaneDesignSpec& s = d.spec;
+    PlaneDesign p = designOf(built.blocks[i], source(i), s.A, s.B, s.C, s.D, s.observer, d.L);
+    p.Q = s.Q;
+    p.R = Eigen::MatrixXd::Constant(1, 1, s.R);
+    p.Qi = d.Q_aug.bottomRightCorner(1, 1);
+    p.integral = integralKind(s.integral);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
 }  // namespace
 
 GainSet fromControllerFile(const config::ControllerFile& c, const ExportOptions& o) {
@@ -166,6 +264,7 @@ GainSet fromControllerFile(const config::ControllerFile& c, const ExportOptions&
     if (d.design.coupled) s.provenance.plant_sources.push_back(d.design.coupled->plant_source);
     for (const config::PlaneDesignEntry& e : d.design.planes)
       s.provenance.plant_sources.push_back(e.plant_source);
+    s.design = designsOf(built, s.provenance.plant_sources);
   }
   checkSafety(s);
   g.forced = !s.safety_passed && o.force;

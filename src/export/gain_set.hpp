@@ -39,8 +39,31 @@ struct Provenance {
   std::string campaign, run_id, campaign_fnv1a64;  ///< when exported from a campaign run
 };
 
+/// The design behind one DILQRC block as the engine's builder made it (the .m / .mat write it;
+/// the JSON gain file does not hold it). Plant coordinates are deviations from the block's
+/// operating point (x0, u0, y0 of runtime::DilqrcBlock, absolute).
+struct PlaneDesign {
+  std::string name;            ///< the block's: "horizontal", "vertical" or "coupled"
+  std::string plant_source;    ///< how the design plant was obtained (design file)
+  Eigen::MatrixXd A, B, C, D;  ///< continuous design model (nx×nx, nx×nu, ny×nx, ny×nu)
+  Eigen::MatrixXd Q, R;        ///< LQI weights on the plant state (nx×nx) and input (nu×nu)
+  Eigen::MatrixXd Qi;          ///< integral weight used (nu×nu: the last block of blkdiag(Q, Qi))
+  std::string integral;        ///< "paper" (Qi from Q's angle entries) | "explicit"
+  Eigen::MatrixXd L;           ///< observer gain (nx×ny)
+  std::string observer;        ///< "factor" | "poles" | "kalman"
+  double observer_factor = 0;  ///< factor only: poles = factor × eig(A − B K)
+  Eigen::VectorXcd observer_poles;  ///< poles only: the requested poles
+  Eigen::MatrixXd Qn, Rn;           ///< kalman only: lqe(A, I, C, Qn, Rn)
+  Eigen::MatrixXd Ad, Bd, Cd, Dd;   ///< the design model sampled by ZOH at Ts (what the engine's
+                                    ///< sampled loop analysis uses)
+  /// The runtime's integrator gain Γ_S (nu×nu) per saturation pattern p = 1 .. 2^nu − 1 (bit i =
+  /// input i saturated), as runtime::Dilqrc tabulates it; pattern 0 is Ts·I.
+  std::vector<Eigen::MatrixXd> Gamma_S;
+};
+
 struct GainSet {
-  runtime::GainFile gains;  ///< controller, structure, Ts, blocks / ccpidc (schema fields)
+  runtime::GainFile gains;          ///< controller, structure, Ts, blocks / ccpidc (schema fields)
+  std::vector<PlaneDesign> design;  ///< DILQRC: per block (same order), from the builder
   std::vector<LoopAnalysis> analysis;
   SafetyThresholds thresholds;
   bool safety_passed = false;

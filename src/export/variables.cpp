@@ -85,10 +85,102 @@ std::vector<Variable> variables(const runtime::GainFile& g, const std::string& j
   return v;
 }
 
+namespace {
+
+Variable matVar(const std::string& name, const Eigen::MatrixXd& m, const std::string& unit,
+                const std::string& doc) {
+  std::vector<double> v;
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) v.push_back(m(i, j));
+  return numVar(name, static_cast<int>(m.rows()), static_cast<int>(m.cols()), std::move(v), unit,
+                doc);
+}
+
+std::string suffixOf(const std::string& block) {
+  return block == "horizontal" ? "_h" : block == "vertical" ? "_v" : "";
+}
+
+/// One block's design variables (design_sha256 not included).
+void addDesign(const PlaneDesign& p, const runtime::DilqrcBlock& b, std::vector<Variable>& v) {
+  const std::string sx = suffixOf(p.name);
+  v.push_back(textVar("design_plant" + sx, p.plant_source.empty() ? "unknown" : p.plant_source,
+                      "how the design model was obtained"));
+  v.push_back(matVar("A" + sx, p.A, "1/s",
+                     "continuous design model x' = A x + B u (deviation from x0, u0)"));
+  v.push_back(matVar("B" + sx, p.B, "state unit/s per u", "continuous design model input matrix"));
+  v.push_back(matVar("C" + sx, p.C, "output unit per state unit",
+                     "measured outputs y - y0 = C x (row 1: the angle)"));
+  v.push_back(matVar("D" + sx, p.D, "output unit per u", "feedthrough (zero on the TRAS)"));
+  v.push_back(matVar("Q" + sx, p.Q, "cost per state unit^2", "LQI plant-state weight"));
+  v.push_back(matVar("R" + sx, p.R, "cost per u^2", "LQI input weight"));
+  v.push_back(
+      matVar("Qi" + sx, p.Qi, "cost per (rad*s)^2", "LQI integral weight: Q_aug = blkdiag(Q, Qi)"));
+  v.push_back(textVar("integral" + sx, p.integral,
+                      "integral weight convention: paper (Qi = angle weight of Q) or explicit"));
+  v.push_back(matVar("L" + sx, p.L, "state unit/s per output unit",
+                     "observer gain: xhat' = A xhat + B u + L (y - C xhat)"));
+  v.push_back(textVar("observer" + sx, p.observer, "how L was chosen: factor, poles or kalman"));
+  if (p.observer == "factor")
+    v.push_back(numVar("observer_factor" + sx, 1, 1, {p.observer_factor}, "1",
+                       "observer poles = factor * eig(A - B K)"));
+  if (p.observer == "poles") {
+    Eigen::MatrixXd ri(p.observer_poles.size(), 2);
+    for (Eigen::Index i = 0; i < p.observer_poles.size(); ++i)
+      ri(i, 0) = p.observer_poles[i].real(), ri(i, 1) = p.observer_poles[i].imag();
+    v.push_back(matVar("observer_poles" + sx, ri, "1/s", "requested observer poles [re, im]"));
+  }
+  if (p.observer == "kalman") {
+    v.push_back(matVar("Qn" + sx, p.Qn, "state unit^2/s",
+                       "Kalman process noise intensity: L = lqe(A, eye, C, Qn, Rn)"));
+    v.push_back(matVar("Rn" + sx, p.Rn, "output unit^2*s", "Kalman measurement noise intensity"));
+  }
+  v.push_back(matVar("Ad" + sx, p.Ad, "1",
+                     "design model sampled by ZOH at Ts: x[k+1] = Ad x[k] + Bd u[k]"));
+  v.push_back(matVar("Bd" + sx, p.Bd, "state unit per u", "sampled input matrix (ZOH)"));
+  v.push_back(matVar("Cd" + sx, p.Cd, "output unit per state unit", "sampled output matrix (= C)"));
+  v.push_back(matVar("Dd" + sx, p.Dd, "output unit per u", "sampled feedthrough (= D)"));
+  std::vector<double> tracked;
+  for (int t : b.tracked) tracked.push_back(t + 1.0);
+  v.push_back(numVar("tracked" + sx, b.nu, 1, tracked, "1",
+                     "rows of y the integrators track, 1-based: e = r - y(tracked)"));
+  for (std::size_t i = 0; i < p.Gamma_S.size(); ++i)
+    v.push_back(matVar("Gamma_S" + std::to_string(i + 1) + sx, p.Gamma_S[i], "s",
+                       "runtime integrator gain for saturation pattern " + std::to_string(i + 1) +
+                           " (bit j-1 = input j saturated): x_a += Gamma_S*(e + Kb*(u_sat - u)); "
+                           "unsaturated: Ts*eye"));
+}
+
+}  // namespace
+
+std::vector<Variable> designVariables(const GainSet& s) {
+  std::vector<Variable> v;
+  if (s.gains.controller != "dilqrc") return v;
+  for (std::size_t i = 0; i < s.design.size() && i < s.gains.blocks.size(); ++i)
+    addDesign(s.design[i], s.gains.blocks[i], v);
+  if (v.empty()) return v;
+  // Names the gain variables already define stay theirs (one definition per name).
+  const std::vector<Variable> taken = variables(s.gains, "");
+  std::vector<Variable> out;
+  for (Variable& d : v) {
+    bool clash = false;
+    for (const Variable& t : taken) clash |= t.name == d.name;
+    if (!clash) out.push_back(std::move(d));
+  }
+  out.push_back(textVar("design_sha256", variablesChecksum(out),
+                        "SHA-256 over the design variables above (as variables_sha256)"));
+  return out;
+}
+
+std::vector<Variable> fileVariables(const GainSet& s, const std::string& json_checksum) {
+  std::vector<Variable> v = variables(s.gains, json_checksum);
+  for (Variable& d : designVariables(s)) v.push_back(std::move(d));
+  return v;
+}
+
 std::string variablesChecksum(const std::vector<Variable>& vars) {
   std::string s;
   for (const Variable& v : vars) {
-    if (v.name == "variables_sha256") continue;
+    if (v.name == "variables_sha256" || v.name == "design_sha256") continue;
     if (v.is_text) {
       s += v.name + "='" + v.text + "';\n";
       continue;

@@ -7,6 +7,7 @@
 
 #include "export/format_detail.hpp"
 #include "util/error.hpp"
+#include "util/file.hpp"
 
 namespace tras::exporter {
 namespace {
@@ -127,12 +128,45 @@ Verification verify(const std::string& path, double expected_Ts) {
   if (fmt->text !=
       std::string(runtime::kGainFormat) + "/" + std::to_string(runtime::kGainSchemaVersion))
     return refuse("gain_format: expected tras-gains/1, got " + fmt->text);
-  const Variable* vs = findVar(vars, "variables_sha256");
-  if (!vs || !vs->is_text) return refuse("variables_sha256: missing");
-  const std::string actual = variablesChecksum(vars);
+  // The gain variables end with variables_sha256; the design section (.m, .mat) follows it.
+  std::size_t vs_at = 0;
+  while (vs_at < vars.size() && vars[vs_at].name != "variables_sha256") ++vs_at;
+  if (vs_at == vars.size() || !vars[vs_at].is_text) return refuse("variables_sha256: missing");
+  const Variable* vs = &vars[vs_at];
+  const std::vector<Variable> gain(vars.begin(), vars.begin() + static_cast<long>(vs_at) + 1);
+  const std::vector<Variable> design(vars.begin() + static_cast<long>(vs_at) + 1, vars.end());
+  const std::string actual = variablesChecksum(gain);
   if (vs->text != actual)
     return refuse("variables_sha256: mismatch: the file says " + vs->text +
                   ", its variables hash to " + actual + " (file modified after export?)");
+  for (std::size_t i = 0; i < vars.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (vars[i].name == vars[j].name)
+        return refuse(vars[i].name + ": defined twice (the later definition would win)");
+  if (findVar(gain, "design_sha256"))
+    return refuse("design_sha256: expected after variables_sha256, in the design section");
+  if (!design.empty()) {
+    if (r.format == "h") return refuse("unexpected variables after variables_sha256");
+    const Variable& ds = design.back();
+    if (ds.name != "design_sha256" || !ds.is_text)
+      return refuse("design_sha256: expected as the last variable of the design section");
+    const std::string dsum = variablesChecksum(design);
+    if (ds.text != dsum)
+      return refuse("design_sha256: mismatch: the file says " + ds.text +
+                    ", its design variables hash to " + dsum + " (file modified after export?)");
+  }
+  if (r.format == "m") {
+    // The code section must be the one the exporter writes for these blocks.
+    std::vector<std::string> suffixes;
+    for (const Variable& v : design)
+      if (v.name == "A" || v.name == "A_h" || v.name == "A_v") suffixes.push_back(v.name.substr(1));
+    const std::string text = util::readFile(path, "cannot read file");
+    const std::size_t at = text.find(std::string("\n") + detail::kMCodeMarker);
+    const std::string code = at == std::string::npos ? "" : text.substr(at + 1);
+    if (code != detail::mCode(suffixes))
+      return refuse("the code section (from '" + std::string(detail::kMCodeMarker) +
+                    "') differs from the one the exporter writes (file modified after export?)");
+  }
   for (const Variable& v : vars) {
     if (v.is_text) continue;
     if (static_cast<int>(v.values.size()) != v.rows * v.cols) return refuse(v.name + ": bad size");
@@ -158,15 +192,18 @@ Verification verify(const std::string& path, double expected_Ts) {
   if (!gain_name || !gain_checksum)
     return refuse("gain_name, gain_checksum: expected both (written by every export)");
   std::ostringstream o;
-  o << r.format << " gain export " << gain_name->text << ": " << vars.size()
+  o << r.format << " gain export " << gain_name->text << ": " << gain.size()
     << " variables, variables_sha256 ok, from gain file " << gain_checksum->text << "\n";
+  if (!design.empty())
+    o << "  design section: " << design.size() << " variables, design_sha256 ok"
+      << (r.format == "m" ? ", code section as exported" : "") << "\n";
   // Cross-check against the JSON next to it, when present.
   const fs::path json = fs::path(path).replace_extension(".json");
   if (fs::exists(json)) {
     const runtime::LoadResult lr = runtime::loadGainFile(json.string(), lo);
     if (!lr.status.ok) return refuse("the gain file next to it is invalid: " + lr.status.message());
     const std::vector<Variable> ref = variables(lr.file, lr.file.checksum);
-    if (variablesChecksum(ref) != actual)
+    if (variablesChecksum(ref) != actual || ref.size() != gain.size())
       return refuse("differs from the gain file " + json.string() + " next to it");
     o << "  identical to " << json.string() << "\n" << summaryOf(lr.file);
   }

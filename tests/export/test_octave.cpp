@@ -1,7 +1,7 @@
-// The exported .m and .mat load in GNU Octave and define every documented variable with the
-// exact values (.mat: bitwise; .m: ≤ 1e-15 relative, in fact bitwise); and the C header compiles
-// (C and C++) and holds the same values. Skipped with a message when octave-cli / a compiler is
-// absent (.ci/run installs octave, so CI runs it).
+// The exported .m and .mat load in GNU Octave and define every documented variable (gain and
+// design section) with the exact values (.mat: bitwise; .m: ≤ 1e-15 relative, in fact bitwise); and
+// the C header compiles (C and C++) and holds the same values. Skipped with a message when
+// octave-cli / a compiler is absent (.ci/run installs octave, so CI runs it).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -99,7 +99,8 @@ TEST_P(Octave, MatAndMScriptDefineTheDocumentedVariablesExactly) {
   tras::exporter::writeMat(gs, (dir / "g.mat").string());
   const std::string checksum =
       tras::exporter::toDocument(gs).find("checksum")->find("value")->string;
-  const std::vector<Variable> vars = tras::exporter::variables(gs.gains, checksum);
+  // Gain and design variables (the .m and .mat hold both).
+  const std::vector<Variable> vars = tras::exporter::fileVariables(gs, checksum);
   std::ostringstream names;
   for (const Variable& v : vars) names << "'" << v.name << "', ";
   std::ostringstream script;

@@ -2,6 +2,7 @@
 // .m/.mat/.h by their variables checksum, and a re-signed derived file by the JSON next to it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -58,10 +59,12 @@ TEST(Verify, AcceptsAllFourFormats) {
     else
       EXPECT_NE(v.summary.find("horizontal"), std::string::npos) << v.summary;
   }
-  // The variables read back from each derived format equal the in-memory ones exactly.
-  const auto ref = tras::exporter::variables(
-      e.gs.gains, tras::exporter::toDocument(e.gs).find("checksum")->find("value")->string);
+  // The variables read back from each derived format equal the in-memory ones exactly (the .m
+  // and .mat also hold the design section).
+  const std::string cs = tras::exporter::toDocument(e.gs).find("checksum")->find("value")->string;
   for (const char* ext : {"m", "h", "mat"}) {
+    const auto ref = std::string(ext) == "h" ? tras::exporter::variables(e.gs.gains, cs)
+                                             : tras::exporter::fileVariables(e.gs, cs);
     const auto got = tras::exporter::readVariables((e.dir / (std::string("g.") + ext)).string());
     ASSERT_EQ(got.size(), ref.size()) << ext;
     for (std::size_t i = 0; i < ref.size(); ++i) {
@@ -90,6 +93,12 @@ TEST(Verify, RejectsTamperedTextCopies) {
   }
   // A derived file edited and re-signed consistently is still caught by the JSON next to it.
   auto vars = tras::exporter::readVariables((e.dir / "g.m").string());
+  // The gain variables only (up to variables_sha256; the design section after it is not needed).
+  vars.erase(std::find_if(vars.begin(), vars.end(),
+                          [](const auto& x) { return x.name == "variables_sha256"; }) +
+                 1,
+             vars.end());
+  ASSERT_EQ(vars.back().name, "variables_sha256");
   vars[5].values[0] *= 1.01;  // K_h(1)
   ASSERT_EQ(vars[5].name, "K_h");
   const std::string newsum = tras::exporter::variablesChecksum(vars);
@@ -120,6 +129,62 @@ TEST(Verify, RejectsTamperedMatFile) {
   // Sample time mismatch against the rig's.
   EXPECT_FALSE(verify((e.dir / "g.mat").string(), 0.02).ok);
   EXPECT_FALSE(verify((e.dir / "g.json").string(), 0.02).ok);
+  fs::remove_all(e.dir);
+}
+
+// The design section (after variables_sha256) has its own checksum, the .m's code section must be
+// the exporter's, and no variable may be defined twice (the later one would win in MATLAB).
+TEST(Verify, RejectsTamperedDesignAndCodeSections) {
+  const Exported e = exportAll("dilqrc_inteco_hover");
+  const std::string m = tras::test::readFile(e.dir / "g.m");
+  auto tamper = [&](std::string t, const std::string& name) {
+    const fs::path q = e.dir / (name + ".m");
+    tras::test::writeFile(q, t);
+    return verify(q.string());
+  };
+  // A design value (first entry of Q_h).
+  std::string t = m;
+  const auto q = t.find("\nQ_h = [");
+  ASSERT_NE(q, std::string::npos);
+  const auto digit = t.find_first_of("123456789", q + 8);
+  t[digit] = t[digit] == '9' ? '8' : static_cast<char>(t[digit] + 1);
+  auto v = tamper(t, "design");
+  EXPECT_FALSE(v.ok);
+  EXPECT_NE(v.error.find("design_sha256: mismatch"), std::string::npos) << v.error;
+  // A line appended to the code section, even a comment.
+  v = tamper(m + "K_h = [0, 0, 0];\n", "code");
+  EXPECT_FALSE(v.ok);
+  EXPECT_NE(v.error.find("code section"), std::string::npos) << v.error;
+  v = tamper(m.substr(0, m.find("%% ---- tras-kit code")), "nocode");
+  EXPECT_FALSE(v.ok);
+  EXPECT_NE(v.error.find("code section"), std::string::npos) << v.error;
+  // A gain redefined in the design section, re-signed: caught as a double definition.
+  auto vars = tras::exporter::readVariables((e.dir / "g.m").string());
+  ASSERT_EQ(vars.back().name, "design_sha256");
+  tras::exporter::Variable k = vars[5];
+  ASSERT_EQ(k.name, "K_h");
+  k.values[0] *= 2;
+  vars.insert(vars.end() - 1, k);
+  const auto vs = std::find_if(vars.begin(), vars.end(),
+                               [](const auto& x) { return x.name == "variables_sha256"; });
+  const std::string dsum =
+      tras::exporter::variablesChecksum(std::vector<tras::exporter::Variable>(vs + 1, vars.end()));
+  t = m;
+  const std::string old = vars.back().text;
+  t.replace(t.find(old), old.size(), dsum);
+  t.insert(t.find("design_sha256 = "), "K_h = [" + tras::runtime::json::formatNumber(k.values[0]) +
+                                           ", " + tras::runtime::json::formatNumber(k.values[1]) +
+                                           ", " + tras::runtime::json::formatNumber(k.values[2]) +
+                                           "];\n");
+  v = tamper(t, "twice");
+  EXPECT_FALSE(v.ok);
+  EXPECT_NE(v.error.find("K_h: defined twice"), std::string::npos) << v.error;
+  // The untouched files pass, and the summary names the design section.
+  for (const char* ext : {"m", "mat"}) {
+    v = verify((e.dir / (std::string("g.") + ext)).string());
+    EXPECT_TRUE(v.ok) << ext << ": " << v.error;
+    EXPECT_NE(v.summary.find("design_sha256 ok"), std::string::npos) << v.summary;
+  }
   fs::remove_all(e.dir);
 }
 
