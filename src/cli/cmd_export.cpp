@@ -80,6 +80,10 @@ int runExport(const Options& o) {
       exporter::writeMat(s, p.string());
     std::printf("  wrote %s\n", p.string().c_str());
   }
+  // Signals, units, order of operations, checks and bring-up (docs/rig-bringup.md) next to them.
+  const fs::path readme = dir / (stem + ".README.md");
+  writeText(readme, exporter::toReadme(s, stem, formats));
+  std::printf("  wrote %s\n", readme.string().c_str());
   return 0;
 }
 
@@ -97,7 +101,9 @@ void addExportCommand(CLI::App& app, std::function<int()>& run) {
       "a plane's gain / phase margin (loop broken at the plant input, sampled) below the\n"
       "thresholds, are refused (exit 2) unless --force, which is recorded in every file. A CCPIDC\n"
       "has no design model: --model FILE closes it on that model's hover linearisation.\n"
-      "Files: OUT/NAME.json, .mat, .m, .h; schema and variable names in src/export/SCHEMA.md.\n"
+      "Files: OUT/NAME.json, .mat, .m, .h; schema and variable names in src/export/SCHEMA.md;\n"
+      "OUT/NAME.README.md: signals, units, the order of operations, what the checks guarantee,\n"
+      "a bring-up checklist (docs/rig-bringup.md) and the Simulink block mapping.\n"
       "Check them with `tras verify FILE`.");
   c->add_option("source", o->source, "controller file or campaign run directory")->required();
   c->add_option("--format", o->formats, "comma-separated: json, mat, m, h (default all)");

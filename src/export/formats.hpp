@@ -43,6 +43,11 @@ std::string variablesChecksum(const std::vector<Variable>& vars);
 
 std::string toMScript(const GainSet& s);
 std::string toCHeader(const GainSet& s);
+/// The README written next to the exports (`<stem>.README.md`): the controller's blocks, signals,
+/// offsets, limits, analysis and safety verdict, the files (`formats`: json, mat, m, h), then
+/// docs/rig-bringup.md and, for a DILQRC, docs/simulink-dilqrc.md (compiled in).
+std::string toReadme(const GainSet& s, const std::string& stem,
+                     const std::vector<std::string>& formats);
 /// Writes the .mat file (MAT 5, uncompressed); an unwritable path is an InputError.
 void writeMat(const GainSet& s, const std::string& path);
 

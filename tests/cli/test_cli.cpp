@@ -252,6 +252,7 @@ TEST(Cli, TuneExportVerifyRoundTrip) {
   ASSERT_EQ(
       run("export " + run_dir.string() + " --format json,mat,m,h --name g --out " + gains.string()),
       0);
+  EXPECT_TRUE(fs::exists(gains / "g.README.md"));  // bring-up notes next to the files
   for (const char* ext : {".json", ".mat", ".m", ".h"}) {
     ASSERT_TRUE(fs::exists(gains / (std::string("g") + ext))) << ext;
     EXPECT_EQ(run("verify " + (gains / (std::string("g") + ext)).string()), 0) << ext;
