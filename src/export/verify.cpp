@@ -145,6 +145,13 @@ Verification verify(const std::string& path, double expected_Ts) {
         return refuse(vars[i].name + ": defined twice (the later definition would win)");
   if (findVar(gain, "design_sha256"))
     return refuse("design_sha256: expected after variables_sha256, in the design section");
+  // A DILQRC's .m / .mat carries the design of every block (a cut file must not verify).
+  if (r.format != "h")
+    for (const char* sx : {"", "_h", "_v"})
+      if (findVar(gain, std::string("K") + sx) && !findVar(design, std::string("A") + sx))
+        return refuse(std::string("design section: missing (no A") + sx +
+                      "; a DILQRC .m/.mat ends with the design of every block: a truncated "
+                      "file, or one exported by an older tras — export it again)");
   if (!design.empty()) {
     if (r.format == "h") return refuse("unexpected variables after variables_sha256");
     const Variable& ds = design.back();
