@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(tras_workbench VERSION 0.1.0 LANGUAGES CXX)
+project(tras_workbench VERSION 0.1.0 LANGUAGES C CXX)
 
 # tras-workbench: tuning workbench for the INTECO Two Rotor Aero-dynamical System.
 set(CMAKE_CXX_STANDARD 20)

@@ -1,5 +1,6 @@
 #include "engine/controller.hpp"
 
+#include "control/c2d.hpp"
 #include "control/design_error.hpp"
 #include "util/error.hpp"
 
@@ -27,12 +28,31 @@ runtime::DilqrcBlock toBlock(const std::string& name, const runtime::DilqrcGains
   return b;
 }
 
+/// The design model (A, B, C of the design spec, deviation coordinates) sampled at Ts by ZOH, as
+/// the sampled-loop analysis does: what the gain-file loader judges the block's stability on.
+void addDesignModel(runtime::DilqrcBlock& b, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                    const Eigen::MatrixXd& C, double Ts) {
+  const control::DiscreteStateSpace d = control::c2d(A, B, C, Eigen::MatrixXd(), Ts);
+  auto rows = [](const Eigen::MatrixXd& m) {
+    std::vector<double> v;
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      for (Eigen::Index j = 0; j < m.cols(); ++j) v.push_back(m(i, j));
+    return v;
+  };
+  b.Ad = rows(d.A);
+  b.Bd = rows(d.B);
+  b.Cd = rows(C);
+}
+
 /// The gains of one plane, and its block when asked for.
 template <int NY>
 runtime::DilqrcGains<3, 1, NY> planeGains(const control::PlaneDesign& d, const PlaneSpec& p,
                                           double Ts, BuiltController& out, bool with_blocks) {
   runtime::DilqrcGains<3, 1, NY> g = runtimeGains<NY>(d, p.trim, p.runtime, Ts);
-  if (with_blocks) out.blocks.push_back(toBlock(p.key, g));
+  if (with_blocks) {
+    out.blocks.push_back(toBlock(p.key, g));
+    addDesignModel(out.blocks.back(), d.spec.A, d.spec.B, d.spec.C, Ts);
+  }
   return g;
 }
 
@@ -46,11 +66,17 @@ void buildCoupled(const ControllerSpec& s, BuiltController& out, bool with_block
   const CoupledSpec& c = *s.coupled;
   if (d.spec.C.rows() == 2) {
     const auto g = runtimeGainsCoupled<2>(d, c.trim, c.runtime, s.Ts);
-    if (with_blocks) out.blocks.push_back(toBlock("coupled", g));
+    if (with_blocks) {
+      out.blocks.push_back(toBlock("coupled", g));
+      addDesignModel(out.blocks.back(), d.spec.A, d.spec.B, d.spec.C, s.Ts);
+    }
     out.controller = sim::CoupledDilqrc<2>(g);
   } else if (d.spec.C.rows() == 4) {
     const auto g = runtimeGainsCoupled<4>(d, c.trim, c.runtime, s.Ts);
-    if (with_blocks) out.blocks.push_back(toBlock("coupled", g));
+    if (with_blocks) {
+      out.blocks.push_back(toBlock("coupled", g));
+      addDesignModel(out.blocks.back(), d.spec.A, d.spec.B, d.spec.C, s.Ts);
+    }
     out.controller = sim::CoupledDilqrc<4>(g);
   } else {
     throw BuildError("design", "expected 2 or 4 measured outputs for a coupled design");

@@ -28,6 +28,13 @@ std::string toCHeader(const GainSet& s) {
        "#ifndef TRAS_GAINS_H\n#define TRAS_GAINS_H\n"
        "#ifdef __cplusplus\n#define TRAS_GAINS_CONST static constexpr\n#else\n"
        "#define TRAS_GAINS_CONST static const\n#endif\n";
+  // Which variables follow (read by src/runtime_c/tras_gains_header.h, the C loader).
+  o << "#define TRAS_GAINS_SCHEMA_VERSION " << runtime::kGainSchemaVersion << "\n";
+  o << "#define TRAS_GAINS_"
+    << (s.gains.controller == "ccpidc"   ? "CCPIDC"
+        : s.gains.structure == "coupled" ? "COUPLED"
+                                         : "DECOUPLED")
+    << " 1\n";
   for (const Variable& v : variables(s.gains, cs)) {
     o << "TRAS_GAINS_CONST ";
     if (v.is_text) {

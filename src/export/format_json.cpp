@@ -136,6 +136,16 @@ Value blockValue(const runtime::DilqrcBlock& b) {
   put(o, "Kb",
       param(num(b.Kb), "rad per u", 0, 1e3,
             "back-calculation anti-windup gain (0 disables; paper 1)"));
+  put(o, "Ad",
+      param(mat(b.Ad, b.nx, b.nx), "1", -kBig, kBig,
+            "design model sampled at Ts (ZOH), deviation coordinates: x[k+1] = Ad x + Bd (u_sat - "
+            "u0), y - y0 = Cd x; the loader recomputes the closed loop from it"));
+  put(o, "Bd",
+      param(mat(b.Bd, b.nx, b.nu), "state unit per u", -kBig, kBig,
+            "design model input matrix sampled at Ts (ZOH)"));
+  put(o, "Cd",
+      param(mat(b.Cd, b.ny, b.nx), "output unit per state unit", -kBig, kBig,
+            "design model output matrix (measured outputs y, the rows Gy is fed)"));
   Value t = obj();
   Value idx = arr();
   for (int i : b.tracked) idx.array.push_back(num(i));

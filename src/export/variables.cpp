@@ -51,6 +51,10 @@ std::vector<Variable> variables(const runtime::GainFile& g, const std::string& j
     v.push_back(numVar("u_min" + sx, nu, 1, b.u_min, "1", "lower saturation limit"));
     v.push_back(numVar("u_max" + sx, nu, 1, b.u_max, "1", "upper saturation limit"));
     v.push_back(numVar("Kb" + sx, 1, 1, {b.Kb}, "rad per u", "back-calculation gain"));
+    v.push_back(numVar("Ad" + sx, nx, nx, b.Ad, "1", "design model A sampled at Ts (ZOH)"));
+    v.push_back(
+        numVar("Bd" + sx, nx, nu, b.Bd, "state unit per u", "design model B sampled at Ts"));
+    v.push_back(numVar("Cd" + sx, ny, nx, b.Cd, "output unit per state unit", "design model C"));
   }
   if (g.controller == "ccpidc") {
     const runtime::CcpidcGains& c = g.ccpidc;

@@ -153,6 +153,38 @@ Verification verify(const std::string& path, double expected_Ts) {
       if (!(lo_->values[i] < hi_->values[i]) || lo_->values[i] < -1 || hi_->values[i] > 1)
         return refuse(std::string("u_min") + sx + ": expected -1 <= u_min < u_max <= 1");
   }
+  // Stability from the file's own content (the design model it carries), as the JSON loader.
+  for (const char* sx : {"", "_h", "_v"}) {
+    const std::string x = sx;
+    if (!findVar(vars, "K" + x)) continue;
+    runtime::DilqrcBlock b;
+    b.name = x.empty() ? "coupled" : x == "_h" ? "horizontal" : "vertical";
+    for (const char* m : {"K", "Ke", "F", "Gu", "Gy", "Ad", "Bd", "Cd"})
+      if (!findVar(vars, m + x) || findVar(vars, m + x)->is_text)
+        return refuse(m + x + ": missing (every DILQRC export carries it)");
+    const Variable &F = *findVar(vars, "F" + x), &Ke = *findVar(vars, "Ke" + x),
+                   &Gy = *findVar(vars, "Gy" + x);
+    b.nx = F.rows, b.nu = Ke.rows, b.ny = Gy.cols;
+    auto shaped = [&](const char* m, int r, int c) {
+      const Variable& v = *findVar(vars, m + x);
+      return v.rows == r && v.cols == c ? v.values : std::vector<double>();
+    };
+    b.K = shaped("K", b.nu, b.nx), b.Ke = shaped("Ke", b.nu, b.nu), b.F = shaped("F", b.nx, b.nx);
+    b.Gu = shaped("Gu", b.nx, b.nu), b.Gy = shaped("Gy", b.nx, b.ny);
+    b.Ad = shaped("Ad", b.nx, b.nx), b.Bd = shaped("Bd", b.nx, b.nu),
+    b.Cd = shaped("Cd", b.ny, b.nx);
+    for (int i = 0; i < b.nu; ++i) b.tracked.push_back(i);
+    b.Ts = ts->values[0];
+    const double rho_f = runtime::spectralRadius(b.F, b.nx);
+    if (!(rho_f < 1))
+      return refuse("F" + x + ": the observer is unstable (spectral radius " + formatNumber(rho_f) +
+                    ")");
+    const double rho = runtime::closedLoopSpectralRadius(b);
+    if (!(rho < 1))
+      return refuse(b.name +
+                    ": the closed loop recomputed from the file's design model (Ad, Bd, Cd) " +
+                    "and gains is unstable (spectral radius " + formatNumber(rho) + " >= 1)");
+  }
   const Variable* gain_name = findVar(vars, "gain_name");
   const Variable* gain_checksum = findVar(vars, "gain_checksum");
   if (!gain_name || !gain_checksum)

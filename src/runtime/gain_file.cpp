@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "runtime/sha256.hpp"
+#include "runtime_c/tras_runtime.h"
 
 namespace tras::runtime {
 namespace {
@@ -172,6 +174,9 @@ DilqrcBlock block(const Value& b, const std::string& path, double Ts) {
   k.u_min = param(b, path, "u_min", 0, nu, "1", kInputBounds);
   k.u_max = param(b, path, "u_max", 0, nu, "1", kInputBounds);
   k.Kb = scalar(b, path, "Kb", "", kKbBounds);
+  k.Ad = param(b, path, "Ad", nx, nx, "1", kMatrixBounds);
+  k.Bd = param(b, path, "Bd", nx, nu, "", kMatrixBounds);
+  k.Cd = param(b, path, "Cd", ny, nx, "", kMatrixBounds);
   checkLimits(k.u_min, k.u_max, k.u0, path);
   const Value& t = member(b, path, "tracked");
   const std::string tf = join(path, "tracked");
@@ -284,27 +289,70 @@ CcpidcGains ccpidc(const Value& doc, double Ts) {
   return g;
 }
 
-/// Spectral radius of the n x n row-major F, estimated as ||F^4096||^(1/4096) by repeated
-/// squaring with rescaling (no eigen-solver in the runtime). It approaches the radius from above
-/// (non-normality c adds a factor c^(1/4096)); an observer pole at 0.9975 (0.25x slow poles at
-/// 10 ms) is still told apart from 1 for c up to ~2e4.
-double spectralRadiusEstimate(const std::vector<double>& F, int n) {
-  std::vector<double> m(F), t(F.size());
-  double log_scale = 0;
-  for (int k = 0; k < 12; ++k) {
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        double acc = 0;
-        for (int l = 0; l < n; ++l) acc += m[i * n + l] * m[l * n + j];
-        t[i * n + j] = acc;
-      }
-    double big = 0;
-    for (double v : t) big = std::max(big, std::abs(v));
-    if (!(big > 0)) return 0;  // nilpotent
-    for (std::size_t i = 0; i < t.size(); ++i) m[i] = t[i] / big;
-    log_scale = 2 * log_scale + std::log(big);
+/// The block in the C runtime's struct (sizes already checked against its maxima).
+tras_dilqrc_gains cGains(const DilqrcBlock& b) {
+  tras_dilqrc_gains g;
+  std::memset(&g, 0, sizeof g);
+  g.nx = b.nx, g.nu = b.nu, g.ny = b.ny;
+  const auto nx = static_cast<std::size_t>(b.nx), nu = static_cast<std::size_t>(b.nu),
+             ny = static_cast<std::size_t>(b.ny);
+  auto at = [](const std::vector<double>& v, std::size_t i) { return i < v.size() ? v[i] : NAN; };
+  for (std::size_t i = 0; i < nu; ++i) {
+    for (std::size_t j = 0; j < nx; ++j) g.K[i][j] = at(b.K, i * nx + j);
+    for (std::size_t j = 0; j < nu; ++j) g.Ke[i][j] = at(b.Ke, i * nu + j);
+    g.u0[i] = at(b.u0, i), g.u_min[i] = at(b.u_min, i), g.u_max[i] = at(b.u_max, i);
+    g.tracked[i] = i < b.tracked.size() ? b.tracked[i] : static_cast<int>(i);
   }
-  return std::exp(log_scale / 4096.0);
+  for (std::size_t i = 0; i < nx; ++i) {
+    for (std::size_t j = 0; j < nx; ++j) g.F[i][j] = at(b.F, i * nx + j);
+    for (std::size_t j = 0; j < nx; ++j) g.Ad[i][j] = at(b.Ad, i * nx + j);
+    for (std::size_t j = 0; j < nu; ++j) g.Gu[i][j] = at(b.Gu, i * nu + j);
+    for (std::size_t j = 0; j < nu; ++j) g.Bd[i][j] = at(b.Bd, i * nu + j);
+    for (std::size_t j = 0; j < ny; ++j) g.Gy[i][j] = at(b.Gy, i * ny + j);
+    g.x0[i] = at(b.x0, i);
+  }
+  for (std::size_t i = 0; i < ny; ++i) {
+    for (std::size_t j = 0; j < nx; ++j) g.Cd[i][j] = at(b.Cd, i * nx + j);
+    g.y0[i] = at(b.y0, i);
+  }
+  g.Kb = b.Kb, g.Ts = b.Ts;
+  return g;
+}
+
+bool cSizesOk(const DilqrcBlock& b) {
+  return b.nx >= 1 && b.nx <= TRAS_MAX_NX && b.nu >= 1 && b.nu <= TRAS_MAX_NU && b.ny >= b.nu &&
+         b.ny <= TRAS_MAX_NY;
+}
+
+/// The file's own threshold on the sampled closed loop, never wider than the unit circle.
+double spectralLimit(const Value& safety) {
+  const Value& v = member(safety, "safety", "max_spectral_radius");
+  if (!v.isNumber() || !std::isfinite(v.number) || !(v.number > 0))
+    fail("safety.max_spectral_radius", "expected a positive finite number");
+  return std::min(1.0, v.number);
+}
+
+/// Judges every DILQRC block from the file's content alone: the observer F, then the closed loop
+/// of the block's design model (Ad, Bd, Cd) with its controller, integrator and observer.
+void checkStability(const GainFile& f, double limit, const LoadOptions& o) {
+  if (o.accept_unstable) return;
+  for (std::size_t i = 0; i < f.blocks.size(); ++i) {
+    const DilqrcBlock& b = f.blocks[i];
+    const std::string at = "blocks[" + std::to_string(i) + "]";
+    const double rho_f = spectralRadius(b.F, b.nx);
+    if (!(rho_f < 1))
+      fail(at + ".F", "the observer is unstable (spectral radius " + num(rho_f) + " >= 1)");
+    const double rho = closedLoopSpectralRadius(b);
+    const std::string what =
+        "the closed loop recomputed from this file (design model Ad, Bd, Cd "
+        "with the block's K, Ke, F, Gu, Gy, Ts; linear, unsaturated) ";
+    if (!(rho < 1))
+      fail(at + " (" + b.name + ")", what + "is unstable: spectral radius " + num(rho) +
+                                         " >= 1 (the stored analysis is not trusted)");
+    if (!(rho < limit) && !f.forced)
+      fail(at + " (" + b.name + ")", what + "has spectral radius " + num(rho) +
+                                         ", not below safety.max_spectral_radius " + num(limit));
+  }
 }
 
 GainFile content(const Value& doc, const LoadOptions& o) {
@@ -323,6 +371,7 @@ GainFile content(const Value& doc, const LoadOptions& o) {
   const Value& safety = member(doc, "", "safety");
   if (!safety.isObject()) fail("safety", "expected an object");
   f.forced = boolAt(safety, "safety", "forced");
+  const double limit = spectralLimit(safety);
   // The exporter's verdict: refused gains are only loaded when the export was forced.
   const bool passed = boolAt(safety, "safety", "passed");
   if (!passed && !f.forced)
@@ -366,12 +415,7 @@ GainFile content(const Value& doc, const LoadOptions& o) {
     for (std::size_t i = 0; i < bl.array.size(); ++i)
       f.blocks.push_back(block(bl.array[i], "blocks[" + std::to_string(i) + "]", f.Ts));
     checkDilqrcStructure(f);
-    for (std::size_t i = 0; i < f.blocks.size(); ++i) {
-      const double rho = spectralRadiusEstimate(f.blocks[i].F, f.blocks[i].nx);
-      if (!(rho < 1) && !o.accept_unstable)
-        fail("blocks[" + std::to_string(i) + "].F",
-             "the observer is unstable (spectral radius ~" + num(rho) + " >= 1)");
-    }
+    checkStability(f, limit, o);
     if (doc.find("ccpidc")) fail("ccpidc", "not allowed in a dilqrc file");
   } else if (f.controller == "ccpidc") {
     if (f.structure != "cross_coupled")
@@ -388,6 +432,26 @@ GainFile content(const Value& doc, const LoadOptions& o) {
 }
 
 }  // namespace
+
+double spectralRadius(const std::vector<double>& a, int n) {
+  double rho = NAN;
+  if (n < 1 || n > TRAS_EIG_MAX || a.size() != static_cast<std::size_t>(n) * n) return NAN;
+  if (tras_spectral_radius(n, a.data(), &rho, nullptr, nullptr) != TRAS_OK) return NAN;
+  return rho;
+}
+
+double closedLoopSpectralRadius(const DilqrcBlock& b) {
+  if (!cSizesOk(b)) return NAN;
+  const tras_dilqrc_gains g = cGains(b);
+  for (int i = 0; i < b.nu; ++i)
+    if (g.tracked[i] < 0 || g.tracked[i] >= b.ny) return NAN;
+  double m[TRAS_EIG_MAX * TRAS_EIG_MAX];
+  int n = 0;
+  tras_dilqrc_closed_loop(&g, m, &n);
+  double rho = NAN;
+  if (tras_spectral_radius(n, m, &rho, nullptr, nullptr) != TRAS_OK) return NAN;
+  return rho;
+}
 
 std::string gainChecksum(const json::Value& doc) {
   return sha256_hex(json::canonical(doc, "checksum"));

@@ -9,8 +9,11 @@
 // hard bounds; saturation limits inside [−1, 1] with u_min < u_max and the trim input between
 // them; one sample time everywhere, equal to the rig's when one is given; the file's safety
 // verdict (passed, or forced); stable stored sampled closed loops and observers (|z| < 1,
-// unless LoadOptions::accept_unstable); finally the runtime structs are built and must be
-// valid(). Any failure: a Status naming the field and the reason,
+// unless LoadOptions::accept_unstable); the runtime structs are built and must be valid();
+// finally, per DILQRC block, the closed loop of the block's own design model (Ad, Bd, Cd) and
+// its observer/controller/integrator update is recomputed from the file's content and must have
+// spectral radius < 1 (and < safety.max_spectral_radius unless forced): the stored analysis is
+// never trusted. Any failure: a Status naming the field and the reason,
 // and nothing is returned or written to the caller's gains (extract() assigns only on success).
 #pragma once
 
@@ -47,7 +50,17 @@ struct DilqrcBlock {
   std::vector<double> u0, y0, x0, u_min, u_max;
   std::vector<int> tracked;
   double Kb = 1.0, Ts = 0.0;
+  // clang-format off
+  std::vector<double> Ad, Bd, Cd;  ///< design model sampled at Ts: nx_p×nx_p, nx_p×nu, ny×nx_p (row-major)
+  // clang-format on
 };
+
+/// Spectral radius of the block's linear, unsaturated closed loop on its own design model
+/// (Ad, Bd, Cd) with its observer, controller and integrator update (the C runtime's
+/// tras_dilqrc_closed_loop; state [x; x_a; x̂], 2 nx + nu). NaN if it cannot be computed.
+double closedLoopSpectralRadius(const DilqrcBlock& b);
+/// Spectral radius of a row-major n×n matrix (n ≤ 16; the C runtime's eigenvalue routine).
+double spectralRadius(const std::vector<double>& a, int n);
 
 /// A validated gain file.
 struct GainFile {

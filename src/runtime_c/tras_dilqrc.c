@@ -13,7 +13,8 @@ static int finite_all(const double* a, int n) {
   return 1;
 }
 
-/* c = a b, n x n, stride EXPM_MAX; c starts at zero and sums over k in order (as detail::matmul). */
+/* c = a b, n x n, stride EXPM_MAX; c starts at zero and sums over k in order (as detail::matmul).
+ */
 static void matmul(int n, double a[EXPM_MAX][EXPM_MAX], double b[EXPM_MAX][EXPM_MAX],
                    double c[EXPM_MAX][EXPM_MAX]) {
   int i, j, k;
@@ -89,8 +90,7 @@ int tras_dilqrc_gains_valid(const tras_dilqrc_gains* g) {
   for (i = 0; i < g->nu; ++i)
     if (!finite_all(g->K[i], g->nx) || !finite_all(g->Ke[i], g->nu)) return TRAS_E_NONFINITE;
   for (i = 0; i < g->nx; ++i)
-    if (!finite_all(g->F[i], g->nx) || !finite_all(g->Gu[i], g->nu) ||
-        !finite_all(g->Gy[i], g->ny))
+    if (!finite_all(g->F[i], g->nx) || !finite_all(g->Gu[i], g->nu) || !finite_all(g->Gy[i], g->ny))
       return TRAS_E_NONFINITE;
   if (!finite_all(g->u0, g->nu) || !finite_all(g->y0, g->ny) || !finite_all(g->x0, g->nx))
     return TRAS_E_NONFINITE;

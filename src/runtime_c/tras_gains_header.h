@@ -46,16 +46,17 @@ typedef struct {
 #define TRAS_HDR_COUNT_(v) ((int)(sizeof(v) / sizeof(double)))
 #define TRAS_HDR_DATA_(v) ((const double*)(const void*)&(v))
 
-/* src (count doubles, row-major rows x cols) into dst (row stride dst_cols) if count = rows cols. */
-static inline int tras_hdr_copy_(double* dst, int dst_cols, const double* src, int count,
-                                 int rows, int cols) {
+/* src (count doubles, row-major rows x cols) into dst (row stride dst_cols) if count = rows cols.
+ */
+static inline int tras_hdr_copy_(double* dst, int dst_cols, const double* src, int count, int rows,
+                                 int cols) {
   int i, j;
   if (count != rows * cols || cols > dst_cols) return TRAS_E_SIZE;
   for (i = 0; i < rows; ++i)
     for (j = 0; j < cols; ++j) dst[i * dst_cols + j] = src[i * cols + j];
   return TRAS_OK;
 }
-#define TRAS_HDR_MAT_(dst, src, r, c)                                                     \
+#define TRAS_HDR_MAT_(dst, src, r, c)                                                         \
   tras_hdr_copy_(&(dst)[0][0], (int)(sizeof((dst)[0]) / sizeof(double)), TRAS_HDR_DATA_(src), \
                  TRAS_HDR_COUNT_(src), (r), (c))
 #define TRAS_HDR_VEC_(dst, src, n) \
@@ -65,35 +66,34 @@ static inline int tras_hdr_copy_(double* dst, int dst_cols, const double* src, i
 
 /* One DILQRC block from the variables with suffix SX (_h, _v or empty); sizes from the vectors
  * x0 (nx), u0 (nu), y0 (ny), every matrix checked to hold rows x cols values. */
-#define TRAS_HDR_BLOCK_(st, g, SX)                                                 \
-  do {                                                                             \
-    int i_;                                                                        \
-    memset((g), 0, sizeof *(g));                                                   \
-    (g)->nx = TRAS_HDR_COUNT_(tras_x0##SX);                                        \
-    (g)->nu = TRAS_HDR_COUNT_(tras_u0##SX);                                        \
-    (g)->ny = TRAS_HDR_COUNT_(tras_y0##SX);                                        \
-    if ((g)->nx > TRAS_MAX_NX || (g)->nu > TRAS_MAX_NU || (g)->ny > TRAS_MAX_NY)   \
-      (st) = TRAS_E_SIZE;                                                          \
-    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->K, tras_K##SX, (g)->nu, (g)->nx));        \
-    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->Ke, tras_Ke##SX, (g)->nu, (g)->nu));      \
-    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->F, tras_F##SX, (g)->nx, (g)->nx));        \
-    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->Gu, tras_Gu##SX, (g)->nx, (g)->nu));      \
-    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->Gy, tras_Gy##SX, (g)->nx, (g)->ny));      \
-    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->Ad, tras_Ad##SX, (g)->nx, (g)->nx));      \
-    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->Bd, tras_Bd##SX, (g)->nx, (g)->nu));      \
-    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->Cd, tras_Cd##SX, (g)->ny, (g)->nx));      \
-    TRAS_HDR_TRY_(st, TRAS_HDR_VEC_((g)->u0, tras_u0##SX, (g)->nu));               \
-    TRAS_HDR_TRY_(st, TRAS_HDR_VEC_((g)->y0, tras_y0##SX, (g)->ny));               \
-    TRAS_HDR_TRY_(st, TRAS_HDR_VEC_((g)->x0, tras_x0##SX, (g)->nx));               \
-    TRAS_HDR_TRY_(st, TRAS_HDR_VEC_((g)->u_min, tras_u_min##SX, (g)->nu));         \
-    TRAS_HDR_TRY_(st, TRAS_HDR_VEC_((g)->u_max, tras_u_max##SX, (g)->nu));         \
-    for (i_ = 0; i_ < TRAS_MAX_NU; ++i_) (g)->tracked[i_] = i_;                    \
-    (g)->Kb = tras_Kb##SX;                                                         \
-    (g)->Ts = tras_Ts;                                                             \
+#define TRAS_HDR_BLOCK_(st, g, SX)                                               \
+  do {                                                                           \
+    int i_;                                                                      \
+    memset((g), 0, sizeof *(g));                                                 \
+    (g)->nx = TRAS_HDR_COUNT_(tras_x0##SX);                                      \
+    (g)->nu = TRAS_HDR_COUNT_(tras_u0##SX);                                      \
+    (g)->ny = TRAS_HDR_COUNT_(tras_y0##SX);                                      \
+    if ((g)->nx > TRAS_MAX_NX || (g)->nu > TRAS_MAX_NU || (g)->ny > TRAS_MAX_NY) \
+      (st) = TRAS_E_SIZE;                                                        \
+    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->K, tras_K##SX, (g)->nu, (g)->nx));      \
+    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->Ke, tras_Ke##SX, (g)->nu, (g)->nu));    \
+    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->F, tras_F##SX, (g)->nx, (g)->nx));      \
+    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->Gu, tras_Gu##SX, (g)->nx, (g)->nu));    \
+    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->Gy, tras_Gy##SX, (g)->nx, (g)->ny));    \
+    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->Ad, tras_Ad##SX, (g)->nx, (g)->nx));    \
+    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->Bd, tras_Bd##SX, (g)->nx, (g)->nu));    \
+    TRAS_HDR_TRY_(st, TRAS_HDR_MAT_((g)->Cd, tras_Cd##SX, (g)->ny, (g)->nx));    \
+    TRAS_HDR_TRY_(st, TRAS_HDR_VEC_((g)->u0, tras_u0##SX, (g)->nu));             \
+    TRAS_HDR_TRY_(st, TRAS_HDR_VEC_((g)->y0, tras_y0##SX, (g)->ny));             \
+    TRAS_HDR_TRY_(st, TRAS_HDR_VEC_((g)->x0, tras_x0##SX, (g)->nx));             \
+    TRAS_HDR_TRY_(st, TRAS_HDR_VEC_((g)->u_min, tras_u_min##SX, (g)->nu));       \
+    TRAS_HDR_TRY_(st, TRAS_HDR_VEC_((g)->u_max, tras_u_max##SX, (g)->nu));       \
+    for (i_ = 0; i_ < TRAS_MAX_NU; ++i_) (g)->tracked[i_] = i_;                  \
+    (g)->Kb = tras_Kb##SX;                                                       \
+    (g)->Ts = tras_Ts;                                                           \
   } while (0)
 
-static inline int tras_hdr_option_(const char* text, const char* a, const char* b,
-                                   const char* c) {
+static inline int tras_hdr_option_(const char* text, const char* a, const char* b, const char* c) {
   if (strcmp(text, a) == 0) return 0;
   if (strcmp(text, b) == 0) return 1;
   if (c && strcmp(text, c) == 0) return 2;
@@ -110,8 +110,8 @@ static inline int tras_gains_from_header(tras_header_gains* out, double expected
   h.Ts = tras_Ts;
   h.forced = tras_gain_forced != 0.0;
   if (!(h.Ts >= 1e-4 && h.Ts <= 1.0)) return TRAS_E_RANGE;
-  if (expected_Ts > 0 && !(h.Ts - expected_Ts <= 1e-12 * expected_Ts &&
-                           expected_Ts - h.Ts <= 1e-12 * expected_Ts))
+  if (expected_Ts > 0 &&
+      !(h.Ts - expected_Ts <= 1e-12 * expected_Ts && expected_Ts - h.Ts <= 1e-12 * expected_Ts))
     return TRAS_E_RANGE;
 #if defined(TRAS_GAINS_DECOUPLED)
   h.kind = TRAS_KIND_DECOUPLED;
@@ -132,8 +132,7 @@ static inline int tras_gains_from_header(tras_header_gains* out, double expected
                                 {tras_P_vh, tras_I_vh, tras_D_vh, tras_Tf_vh}};
     memcpy(g->term, t, sizeof t);
     g->derivative_on = tras_hdr_option_(tras_derivative_on, "error", "measurement", NULL);
-    g->anti_windup =
-        tras_hdr_option_(tras_anti_windup, "back_calculation", "clamping", "none");
+    g->anti_windup = tras_hdr_option_(tras_anti_windup, "back_calculation", "clamping", "none");
     g->kb[0] = tras_Kb_h, g->kb[1] = tras_Kb_v;
     g->u0[0] = tras_u0_h, g->u0[1] = tras_u0_v;
     g->u_min[0] = tras_u_min_h, g->u_min[1] = tras_u_min_v;

@@ -95,7 +95,11 @@ typedef struct {
 } tras_pid_term;
 
 enum { TRAS_DERIVATIVE_ON_ERROR = 0, TRAS_DERIVATIVE_ON_MEASUREMENT = 1 };
-enum { TRAS_ANTI_WINDUP_BACK_CALCULATION = 0, TRAS_ANTI_WINDUP_CLAMPING = 1, TRAS_ANTI_WINDUP_NONE = 2 };
+enum {
+  TRAS_ANTI_WINDUP_BACK_CALCULATION = 0,
+  TRAS_ANTI_WINDUP_CLAMPING = 1,
+  TRAS_ANTI_WINDUP_NONE = 2
+};
 
 /* CcpidcGains: terms in the order h_to_uh, v_to_uv, h_to_uv, v_to_uh; index 0 horizontal. */
 typedef struct {

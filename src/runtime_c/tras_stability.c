@@ -11,17 +11,28 @@
 
 const char* tras_status_text(int status) {
   switch (status) {
-    case TRAS_OK: return "ok";
-    case TRAS_E_SIZE: return "sizes outside what the structure allows";
-    case TRAS_E_NONFINITE: return "a non-finite value";
-    case TRAS_E_RANGE: return "a value outside the loader's bounds";
-    case TRAS_E_LIMITS: return "u_min >= u_max or the trim input outside the limits";
-    case TRAS_E_INVALID: return "refused by the runtime step's validity check";
-    case TRAS_E_OBSERVER: return "the observer F is unstable (spectral radius >= 1)";
-    case TRAS_E_UNSTABLE: return "the closed loop on the design model is unstable";
-    case TRAS_E_EIG: return "the eigenvalue iteration did not converge";
-    case TRAS_E_INPUT: return "non-finite measurement or reference";
-    default: return "unknown status";
+    case TRAS_OK:
+      return "ok";
+    case TRAS_E_SIZE:
+      return "sizes outside what the structure allows";
+    case TRAS_E_NONFINITE:
+      return "a non-finite value";
+    case TRAS_E_RANGE:
+      return "a value outside the loader's bounds";
+    case TRAS_E_LIMITS:
+      return "u_min >= u_max or the trim input outside the limits";
+    case TRAS_E_INVALID:
+      return "refused by the runtime step's validity check";
+    case TRAS_E_OBSERVER:
+      return "the observer F is unstable (spectral radius >= 1)";
+    case TRAS_E_UNSTABLE:
+      return "the closed loop on the design model is unstable";
+    case TRAS_E_EIG:
+      return "the eigenvalue iteration did not converge";
+    case TRAS_E_INPUT:
+      return "non-finite measurement or reference";
+    default:
+      return "unknown status";
   }
 }
 
@@ -276,9 +287,9 @@ static int in_bounds(const double* a, int n, double lo, double hi) {
   return TRAS_OK;
 }
 
-#define CHECK(expr)             \
-  do {                          \
-    const int s_ = (expr);      \
+#define CHECK(expr)               \
+  do {                            \
+    const int s_ = (expr);        \
     if (s_ != TRAS_OK) return s_; \
   } while (0)
 

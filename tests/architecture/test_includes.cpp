@@ -2,6 +2,8 @@
 // #include in src/ and tuners/ must follow an allowed arrow.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <unistd.h>
 #include <fstream>
 #include <sstream>
@@ -31,8 +33,12 @@ std::string describe(const std::vector<Violation>& v) {
 TEST(Architecture, RulesAreReadFromTheDocument) {
   const Rules r = parseRules(read(kSrc / "docs/architecture.md"));
   ASSERT_TRUE(r.may_include.count("runtime"));
-  EXPECT_TRUE(r.may_include.at("runtime").empty());  // the rig's code depends on nothing
-  EXPECT_TRUE(r.may_include.at("tuners").empty());   // generic: no TRAS types
+  // The rig's code depends on nothing but itself: the C++ runtime on the C runtime's stability
+  // check (one eigenvalue routine for both loaders), the C runtime on nothing.
+  EXPECT_EQ(r.may_include.at("runtime"), std::set<std::string>{"runtime_c"});
+  ASSERT_TRUE(r.may_include.count("runtime_c"));
+  EXPECT_TRUE(r.may_include.at("runtime_c").empty());
+  EXPECT_TRUE(r.may_include.at("tuners").empty());  // generic: no TRAS types
   EXPECT_TRUE(r.may_include.count("engine"));
   EXPECT_TRUE(r.may_include.at("engine").count("sim"));
   EXPECT_FALSE(r.may_include.at("engine").count("report"));

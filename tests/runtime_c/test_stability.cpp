@@ -44,7 +44,7 @@ TEST(SpectralRadius, MatchesEigenOnRandomMatrices) {
       // The reference before the diagonal similarity below: Eigen does not balance, so on the
       // badly scaled matrix its own error grows (~1e-9), the balanced C routine's does not.
       const double ref = eigenRadius(a);
-      if (trial % 4 == 2)            // badly scaled: balancing's job
+      if (trial % 4 == 2)  // badly scaled: balancing's job
         for (int i = 0; i < n; ++i) {
           a.row(i) *= std::pow(10.0, i % 5);
           a.col(i) /= std::pow(10.0, i % 5);
@@ -81,10 +81,11 @@ TEST(SpectralRadius, KnownEigenvalues) {
   d(0, 0) = 0.5;
   EXPECT_NEAR(cRadius(t * d * t.inverse()), std::hypot(0.2, 0.9), 1e-12);
   // Companion matrix of (z - 0.9)(z - 0.5)(z + 0.7)(z - 1.001): radius 1.001 (unstable).
-  const double c[4] = {-(0.9 + 0.5 - 0.7 + 1.001),
-                       0.9 * 0.5 - 0.9 * 0.7 + 0.9 * 1.001 - 0.5 * 0.7 + 0.5 * 1.001 - 0.7 * 1.001,
-                       -(0.9 * 0.5 * -0.7 + 0.9 * 0.5 * 1.001 - 0.9 * 0.7 * 1.001 - 0.5 * 0.7 * 1.001),
-                       0.9 * 0.5 * -0.7 * 1.001};
+  const double c[4] = {
+      -(0.9 + 0.5 - 0.7 + 1.001),
+      0.9 * 0.5 - 0.9 * 0.7 + 0.9 * 1.001 - 0.5 * 0.7 + 0.5 * 1.001 - 0.7 * 1.001,
+      -(0.9 * 0.5 * -0.7 + 0.9 * 0.5 * 1.001 - 0.9 * 0.7 * 1.001 - 0.5 * 0.7 * 1.001),
+      0.9 * 0.5 * -0.7 * 1.001};
   Eigen::MatrixXd comp = Eigen::MatrixXd::Zero(4, 4);
   for (int j = 0; j < 4; ++j) comp(0, j) = -c[j];
   for (int i = 1; i < 4; ++i) comp(i, i - 1) = 1;
