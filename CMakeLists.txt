@@ -52,3 +52,14 @@ if(TRAS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# `cmake --install build --prefix P`: the tras command, the rig runtime (C++ headers and gain-file
+# loader, C99 headers and library) and a pkg-config file, P/lib/pkgconfig/tras-runtime.pc.
+install(TARGETS tras RUNTIME DESTINATION bin)
+install(TARGETS tras_runtime_c tras_runtime_gainfile ARCHIVE DESTINATION lib)
+install(FILES src/runtime/ccpidc.hpp src/runtime/dilqrc.hpp src/runtime/gain_file.hpp
+              src/runtime/json.hpp src/runtime/sha256.hpp DESTINATION include/tras/runtime)
+install(FILES src/runtime_c/tras_runtime.h src/runtime_c/tras_gains_header.h
+        DESTINATION include/tras/runtime_c)
+configure_file(cmake/tras-runtime.pc.in ${PROJECT_BINARY_DIR}/tras-runtime.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/tras-runtime.pc DESTINATION lib/pkgconfig)

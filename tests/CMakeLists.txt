@@ -12,7 +12,7 @@ foreach(room util model runtime_c runtime metrics sim config control results eng
     add_subdirectory(${room})
   endif()
 endforeach()
-foreach(extra tuners architecture)
+foreach(extra tuners architecture install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra}/CMakeLists.txt)
     add_subdirectory(${extra})
   endif()
