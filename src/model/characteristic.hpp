@@ -64,6 +64,34 @@ class Characteristic {
   const std::vector<T>& controlData() const { return control_; }
   const std::vector<T>& thrustData() const { return thrust_; }
 
+  /// The same characteristic on a mapped speed axis: w' = scale w + offset (scale > 0), i.e.
+  /// c'(w') = c((w' - offset) / scale) for control and thrust; a steady rotor-speed bias of a
+  /// rig whose tachometer or motor differs from the measured table. Table breakpoints move,
+  /// polynomials are recomposed and their clamp range maps with them.
+  Characteristic mappedSpeed(double scale, double offset) const {
+    if (kind_ == Kind::Table) {
+      std::vector<double> w = speed_;
+      for (double& x : w) x = scale * x + offset;
+      return table(std::move(w), control_, thrust_);
+    }
+    const double a = 1.0 / scale, b = -offset / scale;  // x = a w' + b
+    auto compose = [&](const std::vector<T>& c) {
+      std::vector<T> q;  // highest power first, q(w') = c(a w' + b) by Horner on polynomials
+      for (const T& ck : c) {
+        std::vector<T> r(q.size() + 1, T(0));
+        for (std::size_t i = 0; i < q.size(); ++i) {
+          r[i] += q[i] * a;
+          r[i + 1] += q[i] * b;
+        }
+        r.back() += ck;
+        q = std::move(r);
+      }
+      return q;
+    };
+    return polynomial(compose(control_), compose(thrust_), scale * speed_min_ + offset,
+                      scale * speed_max_ + offset);
+  }
+
   /// The same characteristic on another scalar type (e.g. for automatic differentiation).
   template <class U>
   Characteristic<U> cast() const {
