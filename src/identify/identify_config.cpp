@@ -6,6 +6,7 @@
 
 #include "config/node.hpp"
 #include "util/error.hpp"
+#include "util/format.hpp"
 
 namespace tras::identify {
 namespace {
@@ -95,7 +96,7 @@ IdentifyConfig loadIdentifyConfig(const std::string& file) {
     const Node dy = root["dynamic"];
     dy.allowOnly({"free", "outputs", "segment_s", "substeps", "delay", "continuity_weight",
                   "max_iterations", "threads", "covariance", "correlation_warning", "k_step",
-                  "k_step_stride"});
+                  "k_step_stride", "k_step_horizons_s", "lead_in_s", "bootstrap"});
     const Node data = root["data"];
     data.allowOnly({"estimation", "validation", "validation_split", "resample", "Ts"});
     c.estimation = dataSpec(data["estimation"]);
@@ -136,9 +137,25 @@ IdentifyConfig loadIdentifyConfig(const std::string& file) {
       } else if (!p.raw().IsNull()) {
         p.fail("expected {min, max} or {} (unbounded)");
       }
-      const double v0 = config::parameterValue(c.model.model, key);
+      if (idx == kTailScale || idx == kMainScale) {
+        if (!p.isMap() || (!p.has("min") && !p.has("max"))) f.lower = 0.5, f.upper = 2.0;
+        if (!(f.lower > 0))
+          p.fail(
+              "expected min > 0 for a speed scale (the map w' = scale w + offset must keep "
+              "the speed axis increasing)");
+      }
+      if (isSpeedMap(idx)) {
+        const bool tail = idx == kTailScale || idx == kTailOffset;
+        const char* damp = tail ? "a_h" : "a_v";
+        if (config::parameterValue(c.model.model, damp) != 0 || fr.has(damp))
+          p.fail(std::string("a speed map of the ") + (tail ? "tail" : "main") +
+                 " rotor cannot be fitted with rotor-speed damping " + damp +
+                 " (non-zero or free): fix " + damp + " = 0 or drop the map");
+      }
+      const double v0 =
+          thetaBase(std::get<model::IntecoModel<double>>(c.model.model).params(), idx);
       if (v0 < f.lower || v0 > f.upper)
-        p.fail("the base model's value " + std::to_string(v0) + " lies outside [min, max]");
+        p.fail("the base model's value " + util::messageNumber(v0) + " lies outside [min, max]");
       c.fit.free.push_back(f);
     }
     if (dy.has("outputs")) {
@@ -167,13 +184,23 @@ IdentifyConfig loadIdentifyConfig(const std::string& file) {
     }
     if (dy.has("delay")) {
       const Node d = dy["delay"];
-      d.allowOnly({"initial", "min", "max"});
-      c.fit.delay = d.has("initial") ? d["initial"].integer() : 0;
-      c.fit.delay_min = d.has("min") ? d["min"].integer() : c.fit.delay;
-      c.fit.delay_max = d.has("max") ? d["max"].integer() : c.fit.delay;
-      if (c.fit.delay_min < 0 || c.fit.delay_max < c.fit.delay_min ||
-          c.fit.delay < c.fit.delay_min || c.fit.delay > c.fit.delay_max || c.fit.delay_max > 100)
-        d.fail("expected 0 <= min <= initial <= max <= 100 (samples)");
+      auto range = [](const Node& n) {
+        n.allowOnly({"initial", "min", "max"});
+        DelayRange r;
+        r.initial = n.has("initial") ? n["initial"].integer() : 0;
+        r.min = n.has("min") ? n["min"].integer() : r.initial;
+        r.max = n.has("max") ? n["max"].integer() : r.initial;
+        if (r.min < 0 || r.max < r.min || r.initial < r.min || r.initial > r.max || r.max > 100)
+          n.fail("expected 0 <= min <= initial <= max <= 100 (samples)");
+        return r;
+      };
+      if (d.has("u_h") || d.has("u_v")) {
+        d.allowOnly({"u_h", "u_v"});
+        if (d.has("u_h")) c.fit.delay[0] = range(d["u_h"]);
+        if (d.has("u_v")) c.fit.delay[1] = range(d["u_v"]);
+      } else {
+        c.fit.delay[0] = c.fit.delay[1] = range(d);  // one range, searched per input
+      }
     }
     if (dy.has("continuity_weight")) {
       c.fit.continuity_weight = dy["continuity_weight"].number();
@@ -191,12 +218,56 @@ IdentifyConfig loadIdentifyConfig(const std::string& file) {
         dy["threads"].fail("expected 1.." + std::to_string(kMaxThreads) + " solver threads");
     }
     if (dy.has("covariance")) c.fit.covariance = dy["covariance"].boolean();
-    if (dy.has("correlation_warning")) c.fit.correlation_warn = dy["correlation_warning"].number();
+    if (dy.has("correlation_warning")) {
+      c.fit.correlation_warn = dy["correlation_warning"].number();
+      if (!(c.fit.correlation_warn > 0 && c.fit.correlation_warn < 1))
+        dy["correlation_warning"].fail("expected a correlation in (0, 1)");
+    }
     if (dy.has("k_step")) {
       c.k_step = dy["k_step"].integer();
-      if (c.k_step < 1) dy["k_step"].fail("expected a positive number of samples");
+      if (c.k_step < 1 || c.k_step > 100000) dy["k_step"].fail("expected 1..100000 samples");
     }
-    if (dy.has("k_step_stride")) c.k_step_stride = std::max(1, dy["k_step_stride"].integer());
+    if (dy.has("k_step_stride")) {
+      c.k_step_stride = dy["k_step_stride"].integer();
+      if (c.k_step_stride < 1 || c.k_step_stride > 100000)
+        dy["k_step_stride"].fail("expected a stride of 1..100000 samples");
+    }
+    if (dy.has("k_step_horizons_s")) {
+      c.horizons_s = dy["k_step_horizons_s"].numbers();
+      if (c.horizons_s.empty() || c.horizons_s.size() > 10)
+        dy["k_step_horizons_s"].fail("expected 1..10 horizons (s)");
+      for (std::size_t i = 0; i < c.horizons_s.size(); ++i)
+        if (!(c.horizons_s[i] > 0 && c.horizons_s[i] <= 600))
+          dy["k_step_horizons_s"].at(i).fail("expected a horizon in (0, 600] s");
+    }
+    if (dy.has("lead_in_s")) {
+      c.lead_in_s = dy["lead_in_s"].number();
+      if (!(c.lead_in_s >= 0 && c.lead_in_s <= 60))
+        dy["lead_in_s"].fail("expected a lead-in of 0..60 s (0: the state from the data)");
+    }
+    if (dy.has("bootstrap")) {
+      const Node b = dy["bootstrap"];
+      b.allowOnly({"refits", "block_s", "max_iterations", "seed"});
+      auto& bo = c.fit.bootstrap;
+      bo.refits = b.has("refits") ? b["refits"].integer() : 20;
+      if (bo.refits < 0 || bo.refits > 1000) b["refits"].fail("expected 0..1000 re-fits");
+      if (bo.refits == 1) b["refits"].fail("expected 0 (none) or at least 2 re-fits (a spread)");
+      if (b.has("block_s")) {
+        bo.block_s = b["block_s"].number();
+        if (!(bo.block_s >= 0 && bo.block_s <= 3600))
+          b["block_s"].fail("expected a block length of 0..3600 s (0: one segment per block)");
+      }
+      if (b.has("max_iterations")) {
+        bo.max_iterations = b["max_iterations"].integer();
+        if (bo.max_iterations < 1 || bo.max_iterations > 10000)
+          b["max_iterations"].fail("expected 1..10000 iterations per re-fit");
+      }
+      if (b.has("seed")) {
+        const int seed = b["seed"].integer();
+        if (seed < 0) b["seed"].fail("expected a seed >= 0");
+        bo.seed = static_cast<std::uint64_t>(seed);
+      }
+    }
   } else if (root.has("data")) {
     root["data"].fail("'data' needs a 'dynamic' section (what to estimate)");
   }

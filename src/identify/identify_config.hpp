@@ -4,6 +4,7 @@
 // validation split and the static fits. Commented example: scenarios/identify/*.yaml.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "config/model_file.hpp"
 #include "identify/dynamic_fit.hpp"
@@ -28,7 +29,9 @@ struct IdentifyConfig {
   double validation_split = 0;  ///< > 0: the last fraction of the estimation data validates
   ReadOptions read;
   DynamicFitOptions fit;
-  int k_step = 100, k_step_stride = 5;  ///< k-step-ahead fit (samples) and start stride
+  int k_step = 100, k_step_stride = 5;            ///< k-step-ahead fit (samples) and start stride
+  std::vector<double> horizons_s{0.1, 0.5, 1.0};  ///< k-step CSV and fit table horizons (s)
+  double lead_in_s = 1.0;  ///< free runs start from a state fitted to this lead-in (s)
   bool has_static = false;
   std::string static_tail, static_main;  ///< resolved table paths (control, speed_rpm, thrust_N)
   std::string static_paper;  ///< model file with the paper's polynomials (Eqs. 4, 5, 9, 10)

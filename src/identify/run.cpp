@@ -7,9 +7,11 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "config/csv.hpp"
+#include "config/uncertainty_file.hpp"
 #include "identify/simulate.hpp"
 #include "results/identification.hpp"
 #include "results/manifest.hpp"
@@ -30,6 +32,12 @@ std::string g(double v, int p = 6) {
 }
 
 const auto& kOutNames = results::kOutputNames;
+
+/// The unit of parameter i (model-file units; speed maps: scale 1, offset rpm).
+std::string thetaUnit(int i) {
+  if (i < kParams) return config::parameterInfo("inteco")[static_cast<std::size_t>(i)].unit;
+  return (i == kTailScale || i == kMainScale) ? "1" : "rpm";
+}
 
 void writeFitCsv(const std::string& path, const Series& d, const std::array<double, 4>& w,
                  const std::vector<std::array<double, 4>>& y) {
@@ -78,9 +86,6 @@ void requireSamples(const Series& s, const std::string& file, const char* key, c
                          std::to_string(s.size()) + " (is the time window inside the data?)");
 }
 
-struct Fits {
-  std::array<double, 4> est{}, val{}, kstep_val{}, kstep_est{};
-};
 
 using CopyIn = std::function<void(const std::string&)>;
 
@@ -182,8 +187,8 @@ Data readData(const IdentifyConfig& c, const CopyIn& copyIn, std::vector<std::st
 }
 
 /// A scenario that replays the validation (or estimation) input through the identified model.
-void writeReplay(const IdentifyConfig& c, const fs::path& dir, const Data& data, int delay,
-                 const model::IntecoParams<double>& params) {
+void writeReplay(const IdentifyConfig& c, const fs::path& dir, const Data& data, Delays delay,
+                 const model::IntecoParams<double>& params, const model::State<double>& x0) {
   const Series& rep = data.have_val ? data.val : data.est;
   std::ofstream f(dir / results::file::kReplayInputs);
   f << results::csvHeader(results::kReplayColumns);
@@ -191,12 +196,12 @@ void writeReplay(const IdentifyConfig& c, const fs::path& dir, const Data& data,
     const auto u = inputAt(rep, static_cast<long>(k), delay);
     f << g(k * rep.Ts, 12) << "," << g17(u[0]) << "," << g17(u[1]) << "\n";
   }
-  const auto x0 = stateFromData(params, rep, 0);
   const double ca = std::cos(x0[3]);
   const char* which = data.have_val ? "validation" : "estimation";
   std::ofstream s(dir / results::file::kReplay);
   s << "# Replays the " << which
-    << " input (delayed by the identified transport delay) through the identified model:\n"
+    << " input (each delayed by its identified transport delay) through the identified model\n"
+    << "# from the state fitted to the lead-in:\n"
     << "# tras simulate replay.yaml  (traces match fit_" << which
     << ".csv's free run up to the integrator)\n"
     << "format: tras-scenario/1\nname: " << c.name
@@ -216,12 +221,15 @@ results::DynamicRecord dynamicRecord(const IdentifyConfig& c, const DynamicFitRe
   results::DynamicRecord d;
   for (std::size_t a = 0; a < r.estimates.size(); ++a) {
     const auto& e = r.estimates[a];
-    d.estimates.push_back({e.key, config::parameterInfo("inteco")[paramIndex(e.key)].unit,
-                           e.initial, e.value, e.std_error, c.fit.free[a].lower,
-                           c.fit.free[a].upper});
+    results::ParameterEstimate pe{
+        e.key,       thetaUnit(paramIndex(e.key)), e.initial,          e.value,
+        e.std_error, c.fit.free[a].lower,          c.fit.free[a].upper};
+    pe.spread = e.spread;
+    pe.at_bound = e.at_bound;
+    d.estimates.push_back(pe);
   }
-  d.delay_samples = r.delay;
-  for (auto [delay, cost] : r.delay_costs) d.delay_search.emplace_back(delay, cost);
+  d.delay_h = r.delay.h, d.delay_v = r.delay.v;
+  for (const auto& [dl, cost] : r.delay_costs) d.delay_search.push_back({dl.h, dl.v, cost});
   for (int a = 0; a < r.correlation.rows(); ++a) {
     d.correlation.emplace_back();
     for (int b = 0; b < r.correlation.cols(); ++b)
@@ -242,52 +250,189 @@ results::DynamicRecord dynamicRecord(const IdentifyConfig& c, const DynamicFitRe
   d.Ts = data.est.Ts;
   d.k_step = c.k_step;
   d.wall_s = r.wall_s, d.covariance_s = r.covariance_s;
+  d.delay_search_s = r.delay_search_s, d.final_s = r.final_s, d.bootstrap_s = r.bootstrap_s;
+  d.lead_in_s = c.lead_in_s;
+  d.horizons_s = c.horizons_s;
+  d.horizons_data = data.have_val ? "validation" : "estimation";
+  d.bootstrap_refits = static_cast<int>(r.bootstrap_samples.size());
   return d;
 }
 
-/// The dynamic fit: estimates into `params`, fit_*.csv, replay files and the record.
+/// fit % of output j over samples from..end.
+double fitFrom(const Series& d, const std::vector<std::array<double, 4>>& y, int j,
+               std::size_t from) {
+  std::vector<double> a, b;
+  for (std::size_t k = from; k < d.size(); ++k)
+    a.push_back(d.s[kOutputSignals[j]][k]), b.push_back(y[k][j]);
+  return fitPercent(a, b);
+}
+
+/// kstep_<which>.csv: one row per prediction: horizon_s, t (of the predicted sample), and per
+/// fitted output the measurement and the prediction.
+void writeKStepCsv(const std::string& path, const Series& d, const std::array<double, 4>& w,
+                   const KStep& ks) {
+  std::ofstream f(path);
+  if (!f) throw InputError(path, "", "cannot write file");
+  f << "horizon_s," << results::kFitTime;
+  for (int j = 0; j < 4; ++j)
+    if (w[j] > 0)
+      f << "," << kOutNames[j] << results::kMeasSuffix << "," << kOutNames[j] << "_pred";
+  f << "\n";
+  for (std::size_t h = 0; h < ks.k.size(); ++h)
+    for (std::size_t i = 0; i < ks.target[h].size(); ++i) {
+      const std::size_t k = ks.target[h][i];
+      f << g(ks.k[h] * d.Ts, 10) << "," << g(d.t[k], 10);
+      for (int j = 0; j < 4; ++j)
+        if (w[j] > 0)
+          f << "," << g(d.s[kOutputSignals[j]][k], 10) << "," << g(ks.pred[h][i][j], 10);
+      f << "\n";
+    }
+  if (!f) throw InputError(path, "", "cannot write file (disk full?)");
+}
+
+/// The re-fits as an uncertainty file of the written model: free parameters at their fitted
+/// values, speed maps relative to the fitted (baked) characteristic (nominal 1 and 0).
+config::UncertaintyFile uncertaintyOf(const IdentifyConfig& c, const DynamicFitResult& r) {
+  config::UncertaintyFile u;
+  u.model = results::file::kModel;
+  u.method = util::format(
+      "block-bootstrap: %zu re-fits on shooting segments drawn with replacement (blocks of %s s, "
+      "%d iterations max each, seed %llu), delays held at u_h %d, u_v %d samples",
+      r.bootstrap_samples.size(),
+      g(c.fit.bootstrap.block_s > 0 ? c.fit.bootstrap.block_s : c.fit.segment_s).c_str(),
+      c.fit.bootstrap.max_iterations, static_cast<unsigned long long>(c.fit.bootstrap.seed),
+      r.delay.h, r.delay.v);
+  u.description = "identified by tras identify from " + c.file;
+  const std::size_t nf = r.estimates.size();
+  for (const auto& e : r.estimates) u.parameters.push_back(e.key);
+  // Samples on the model file's terms.
+  for (const auto& row : r.bootstrap_samples) {
+    std::array<double, kTheta> th = r.theta;
+    for (std::size_t a = 0; a < nf; ++a) th[paramIndex(r.estimates[a].key)] = row[a];
+    std::vector<double> out(nf);
+    for (std::size_t a = 0; a < nf; ++a) {
+      const int i = paramIndex(r.estimates[a].key);
+      const int sc = (i == kTailScale || i == kTailOffset) ? kTailScale : kMainScale;
+      if (i == kTailScale || i == kMainScale)
+        out[a] = th[i] / r.theta[i];
+      else if (i == kTailOffset || i == kMainOffset)
+        out[a] = th[i] - th[sc] / r.theta[sc] * r.theta[i];
+      else
+        out[a] = th[i];
+    }
+    u.samples.push_back(std::move(out));
+  }
+  for (std::size_t a = 0; a < nf; ++a) {
+    const int i = paramIndex(r.estimates[a].key);
+    u.nominal.push_back(isSpeedMap(i) ? thetaBase(r.params, i) : r.theta[i]);
+  }
+  const auto B = static_cast<Eigen::Index>(u.samples.size());
+  Eigen::MatrixXd X(B, static_cast<Eigen::Index>(nf));
+  for (Eigen::Index b = 0; b < B; ++b)
+    for (std::size_t a = 0; a < nf; ++a) X(b, static_cast<Eigen::Index>(a)) = u.samples[b][a];
+  const Eigen::MatrixXd Xc = X.rowwise() - X.colwise().mean();
+  u.covariance = Xc.transpose() * Xc / static_cast<double>(B - 1);
+  u.covariance = 0.5 * (u.covariance + u.covariance.transpose()).eval();
+  return u;
+}
+
+/// The dynamic fit: estimates into `params`, fit_*.csv, kstep_*.csv, replay files, the record
+/// and (with bootstrap re-fits) the uncertainty of the model written next to it.
 void dynamicFit(const IdentifyConfig& c, const fs::path& dir, const CopyIn& copyIn,
                 results::IdentificationRecord& rec, model::IntecoParams<double>& params,
-                std::vector<std::string>& warnings, std::ostream& log) {
+                std::vector<std::string>& warnings, std::ostream& log,
+                std::optional<config::UncertaintyFile>& uncertainty) {
   const Data data = readData(c, copyIn, warnings);
   const Series &est = data.est, &val = data.val;
   for (const auto& w : warnings) log << "warning: " << w << "\n";
   for (const auto& a : data.aligned) log << "data: " << a << "\n";
   log << "estimation data: " << est.size() << " samples at Ts = " << est.Ts << " s ("
-      << est.size() * est.Ts << " s), " << c.fit.free.size() << " free parameters\n";
-  DynamicFitResult r = fitDynamic(params, est, c.fit);
+      << est.size() * est.Ts << " s), " << c.fit.free.size() << " free parameters"
+      << (c.fit.bootstrap.refits > 0
+              ? ", " + std::to_string(c.fit.bootstrap.refits) + " bootstrap re-fits"
+              : std::string())
+      << "\n";
+  DynamicFitOptions fo = c.fit;
+  fo.progress = [&log](const Progress& p) {
+    log << util::format("  %-36s iteration %3d  cost %-11.5g %6.1f s", p.stage.c_str(), p.iteration,
+                        p.cost, p.elapsed_s);
+    if (p.eta_s >= 0) log << util::format("  ETA %.0f s", p.eta_s);
+    log << "\n" << std::flush;
+  };
+  DynamicFitResult r = fitDynamic(params, est, fo);
   log << "dynamic fit: " << r.iterations << " iterations, cost " << r.initial_cost << " -> "
-      << r.cost << ", delay " << r.delay << (r.delay == 1 ? " sample, " : " samples, ")
-      << g(r.wall_s, 3) << " s\n";
+      << r.cost << ", delays u_h " << r.delay.h << ", u_v " << r.delay.v << " samples, "
+      << g(r.wall_s, 3) << " s (delay search " << g(r.delay_search_s, 3) << " s, final "
+      << g(r.final_s, 3) << " s, covariance " << g(r.covariance_s, 3) << " s, bootstrap "
+      << g(r.bootstrap_s, 3) << " s)\n";
   params = r.params;
   std::array<double, 4> w{};
   for (int j = 0; j < 4; ++j) w[j] = est.has(kOutputSignals[j]) && c.fit.weights[j] > 0 ? 1.0 : 0.0;
   writeFitCsv((dir / results::file::kFitEstimation).string(), est, w, r.y_sim);
+  // Free runs from a state fitted to the lead-in (its samples are not scored).
+  const std::size_t lead = static_cast<std::size_t>(std::lround(c.lead_in_s / est.Ts));
+  auto x0Of = [&](const Series& d) {
+    return lead > 0 ? estimateInitialState(params, d, 0, lead, r.delay, c.fit.substeps, w)
+                    : stateFromData(params, d, 0);
+  };
+  const auto ye = freeRun(params, est, x0Of(est), r.delay, c.fit.substeps);
+  writeFitCsv((dir / results::file::kFitEstimationFree).string(), est, w, ye);
   std::vector<std::array<double, 4>> yv;
-  auto fitOf = [&](const Series& d, const std::vector<std::array<double, 4>>& y, int j) {
-    std::vector<double> a, b;
-    for (std::size_t k = 0; k < d.size(); ++k)
-      a.push_back(d.s[kOutputSignals[j]][k]), b.push_back(y[k][j]);
-    return fitPercent(a, b);
-  };
-  auto kstep = [&](const Series& d, int j) {
-    std::vector<double> a, b;
-    kStepAhead(params, d, j, c.k_step, r.delay, c.fit.substeps, c.k_step_stride, a, b);
-    return fitPercent(a, b);
-  };
+  model::State<double> xv0 = x0Of(data.have_val ? val : est);
   if (data.have_val) {
-    yv = freeRun(params, val, stateFromData(params, val, 0), r.delay, c.fit.substeps);
+    yv = freeRun(params, val, xv0, r.delay, c.fit.substeps);
     writeFitCsv((dir / results::file::kFitValidation).string(), val, w, yv);
   }
+  // k-step predictions: the configured k_step (identification.json's columns) and the horizons.
+  const Series& kd = data.have_val ? val : est;
+  std::vector<int> hk;
+  for (double h : c.horizons_s)
+    hk.push_back(std::max(1, static_cast<int>(std::lround(h / est.Ts))));
+  const KStep ks = kStepAhead(params, kd, hk, r.delay, c.fit.substeps, c.k_step_stride);
+  writeKStepCsv(
+      (dir / (data.have_val ? results::file::kKStepValidation : results::file::kKStepEstimation))
+          .string(),
+      kd, w, ks);
+  const KStep k_est = kStepAhead(params, est, {c.k_step}, r.delay, c.fit.substeps, c.k_step_stride);
+  const KStep k_val =
+      data.have_val ? kStepAhead(params, val, {c.k_step}, r.delay, c.fit.substeps, c.k_step_stride)
+                    : KStep{};
   results::DynamicRecord d = dynamicRecord(c, r, data, warnings);
+  const double nan = std::nan("");
   for (int j = 0; j < 4; ++j) {
     if (!(w[j] > 0)) continue;
-    const double nan = std::nan("");
-    d.fit.push_back({kOutNames[j], fitOf(est, r.y_sim, j), kstep(est, j),
-                     data.have_val ? fitOf(val, yv, j) : nan, data.have_val ? kstep(val, j) : nan});
+    results::OutputFit f{kOutNames[j], fitFrom(est, r.y_sim, j, 0), kStepFit(k_est, est, 0, j),
+                         data.have_val ? fitFrom(val, yv, j, lead) : nan,
+                         data.have_val ? kStepFit(k_val, val, 0, j) : nan, nan, {}};
+    f.estimation_free_pct = fitFrom(est, ye, j, lead);
+    for (std::size_t h = 0; h < hk.size(); ++h) f.horizon_pct.push_back(kStepFit(ks, kd, h, j));
+    d.fit.push_back(std::move(f));
+  }
+  // The tables a user reads: estimates with both uncertainties, then the fit.
+  log << util::format("\n%-18s %13s %13s %10s %10s\n", "parameter", "initial", "estimate", "s.e. %",
+                      "spread %");
+  for (const auto& e : r.estimates)
+    log << util::format("%-18s %13.6g %13.6g %10.3g %10.3g%s\n", e.key.c_str(), e.initial, e.value,
+                        100 * e.std_error / std::abs(e.value), 100 * e.spread / std::abs(e.value),
+                        e.at_bound ? "  at bound" : "");
+  log << util::format("\n%-9s %9s %9s %9s", "fit %", "shooting", "free est", "free val");
+  for (double h : c.horizons_s) log << util::format(" %8ss", g(h).c_str());
+  log << "   (free runs after a " << g(c.lead_in_s) << " s lead-in; k-step on the "
+      << d.horizons_data << " data)\n";
+  for (const auto& f : d.fit) {
+    log << util::format("%-9s %9.2f %9.2f %9.2f", f.output.c_str(), f.estimation_pct,
+                        f.estimation_free_pct, f.validation_pct);
+    for (double v : f.horizon_pct) log << util::format(" %9.2f", v);
+    log << "\n";
+  }
+  for (const auto& x : r.warnings) log << "warning: " << x << "\n";
+  log << "\n";
+  if (r.bootstrap_samples.size() >= 2) {
+    uncertainty = uncertaintyOf(c, r);
+    d.uncertainty_file = results::file::kUncertainty;
   }
   rec.dynamic = std::move(d);
-  writeReplay(c, dir, data, r.delay, params);
+  writeReplay(c, dir, data, r.delay, params, xv0);
 }
 }  // namespace
 
@@ -313,8 +458,9 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
   rec.description = c.description;
   rec.base_model = c.model_file;
   std::vector<std::string> warnings;
+  std::optional<config::UncertaintyFile> uncertainty;
   if (c.has_static) staticFits(c, dir, copyIn, rec, params);
-  if (c.dynamic) dynamicFit(c, dir, copyIn, rec, params, warnings, log);
+  if (c.dynamic) dynamicFit(c, dir, copyIn, rec, params, warnings, log, uncertainty);
   rec.warnings = warnings;
   const std::string model_path = (dir / results::file::kModel).string();
   {
@@ -325,6 +471,15 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
   // The written file must load with the project's loader (round trip).
   config::loadModelFile(model_path);
   rec.model_file = model_path;
+  if (uncertainty) {
+    const fs::path up = dir / results::file::kUncertainty;
+    {
+      std::ofstream f(up);
+      f << config::uncertaintyFileYaml(*uncertainty);
+      if (!f) throw InputError(up.string(), "", "cannot write file");
+    }
+    config::loadUncertaintyFile(up.string());  // loads against the model just written
+  }
   rec.total_s = std::chrono::duration<double>(Clock::now() - t_all).count();
   results::writeIdentification(dir, rec);
   results::writeManifest(dir, results::newManifest(results::RunKind::Identify, c.name, inputs));

@@ -10,7 +10,6 @@
 
 namespace tras::identify {
 
-
 /// Runs the identification and writes results to `out_dir`; progress lines go to `log`.
 /// Returns the path of the written model file.
 std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std::ostream& log);

@@ -10,13 +10,23 @@
 
 namespace tras::identify {
 
-/// The recorded input at sample k with a transport delay of `delay` samples (held before 0).
-inline model::Input<double> inputAt(const Series& d, long k, int delay) {
+/// Transport delays of the two inputs (samples): u_h reaches the tail rotor `h` samples late,
+/// u_v the main rotor `v` samples late.
+struct Delays {
+  int h = 0, v = 0;
+  bool operator==(const Delays&) const = default;
+};
+
+/// The recorded input at sample k, each input delayed by its own delay (held before 0).
+inline model::Input<double> inputAt(const Series& d, long k, Delays delay) {
   const long n = static_cast<long>(d.size());
-  long j = k - delay;
-  j = j < 0 ? 0 : (j >= n ? n - 1 : j);
-  const double uh = d.has(kUh) ? d.s[kUh][j] : 0.0, uv = d.has(kUv) ? d.s[kUv][j] : 0.0;
-  return model::Input<double>(uh, uv);
+  auto at = [&](int sig, int dl) {
+    if (!d.has(sig)) return 0.0;
+    long j = k - dl;
+    j = j < 0 ? 0 : (j >= n ? n - 1 : j);
+    return d.s[sig][j];
+  };
+  return model::Input<double>(at(kUh, delay.h), at(kUv, delay.v));
 }
 
 /// Simulates from state x at sample `start` over `steps` samples; f(k, x) sees the state at
@@ -29,7 +39,7 @@ inline model::Input<double> inputAt(const Series& d, long k, int delay) {
 /// trajectory starts to touch a stop, the same kind of kink the derivative's gates already have.
 template <class T, class F>
 void simulateRecord(const model::IntecoModel<T>& m, model::State<T> x, const Series& d,
-                    std::size_t start, std::size_t steps, int delay, int substeps, F&& f) {
+                    std::size_t start, std::size_t steps, Delays delay, int substeps, F&& f) {
   const double h = d.Ts / substeps;
   for (std::size_t k = 0;; ++k) {
     f(k, x);
@@ -46,12 +56,25 @@ double fitPercent(const std::vector<double>& y, const std::vector<double>& yhat)
 /// over +-`half` samples (unmeasured signals are 0).
 model::State<double> stateFromData(const model::IntecoParams<double>& p, const Series& d,
                                    std::size_t k, int half = 5);
+/// The same from samples up to k only (no look-ahead): rates from a least-squares parabola
+/// through the last `past` + 1 samples, evaluated at k (the k-step predictions' start states).
+model::State<double> causalStateFromData(const model::IntecoParams<double>& p, const Series& d,
+                                         std::size_t k, int past = 10);
 /// Free-run outputs (a_h, a_v, w_h, w_v) over the whole record from x0.
 std::vector<std::array<double, 4>> freeRun(const model::IntecoParams<double>& p, const Series& d,
-                                           const model::State<double>& x0, int delay, int substeps);
-/// k-step-ahead predictions: for every start s (stride `stride`), simulate k samples from
-/// stateFromData(s); returns the predicted and measured output `out` (0..3) at s + k.
-void kStepAhead(const model::IntecoParams<double>& p, const Series& d, int out, int k, int delay,
-                int substeps, int stride, std::vector<double>& y, std::vector<double>& yhat);
+                                           const model::State<double>& x0, Delays delay,
+                                           int substeps);
+/// k-step-ahead predictions of all four outputs for several horizons (samples): for every start
+/// s >= `first` (stride `stride`), one simulation of max(k) samples from causalStateFromData(s);
+/// pred[h][i] is the prediction of sample target[h][i] = s + k[h].
+struct KStep {
+  std::vector<int> k;
+  std::vector<std::vector<std::size_t>> target;
+  std::vector<std::vector<std::array<double, 4>>> pred;
+};
+KStep kStepAhead(const model::IntecoParams<double>& p, const Series& d, const std::vector<int>& k,
+                 Delays delay, int substeps, int stride, std::size_t first = 0);
+/// fit % of output j (0..3) of k-step horizon h.
+double kStepFit(const KStep& ks, const Series& d, std::size_t h, int j);
 
 }  // namespace tras::identify

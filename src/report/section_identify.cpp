@@ -73,39 +73,60 @@ void staticTables(Ctx& c, const results::IdentificationRecord& r) {
 void dynamicTables(Ctx& c, const results::DynamicRecord& d) {
   c.doc.heading(3, "Dynamic identification");
   std::string delays;
-  for (auto [k, cost] : d.delay_search) delays += " " + std::to_string(k) + " → " + g(cost);
-  c.doc.paragraph(std::to_string(d.samples_estimation) + " samples at Ts = " + g(d.Ts) + " s (" +
-                  g(d.samples_estimation * d.Ts, "%.4g") + " s) from `" + d.estimation_file +
-                  "`; " + std::to_string(d.segments) + " shooting segments of " + g(d.segment_s) +
-                  " s; " + std::to_string(d.iterations) + " iterations in all solves (last: " +
-                  d.termination + "); cost " + g(d.cost_initial) + " → " + g(d.cost_final) +
-                  "; wall time " + g(d.wall_s, "%.3g") + " s (covariance " +
-                  g(d.covariance_s, "%.3g") + " s). Transport delay: **" +
-                  std::to_string(d.delay_samples) + " sample" + (d.delay_samples == 1 ? "" : "s") +
-                  "** (integer search, final cost per delay tried:" + delays + ").");
+  for (const auto& t : d.delay_search)
+    delays += " (" + std::to_string(t.h) + ", " + std::to_string(t.v) + ") → " + g(t.cost);
+  c.doc.paragraph(
+      std::to_string(d.samples_estimation) + " samples at Ts = " + g(d.Ts) + " s (" +
+      g(d.samples_estimation * d.Ts, "%.4g") + " s) from `" + d.estimation_file + "`; " +
+      std::to_string(d.segments) + " shooting segments of " + g(d.segment_s) + " s; " +
+      std::to_string(d.iterations) + " iterations in all solves (last: " + d.termination +
+      "); cost " + g(d.cost_initial) + " → " + g(d.cost_final) + "; wall time " +
+      g(d.wall_s, "%.3g") + " s (delay search " + g(d.delay_search_s, "%.3g") + " s, final solve " +
+      g(d.final_s, "%.3g") + " s, covariance " + g(d.covariance_s, "%.3g") + " s, bootstrap " +
+      g(d.bootstrap_s, "%.3g") + " s). Transport delays: **u_h " + std::to_string(d.delay_h) +
+      ", u_v " + std::to_string(d.delay_v) +
+      " samples** (integer search per input, final cost per pair tried:" + delays + ").");
   std::vector<std::vector<std::string>> rows;
   for (const auto& e : d.estimates)
-    rows.push_back({e.key, e.unit, g(e.initial), g(e.value), g(e.std_error, "%.3g"),
-                    std::isfinite(e.std_error)
-                        ? g(100 * e.std_error / std::abs(e.value), "%.3g") + " %"
-                        : "—"});
-  c.doc.table({"parameter", "unit", "initial", "estimate", "std. error", "rel. s.e."}, rows,
-              "Estimates");
+    rows.push_back(
+        {e.key, e.unit, g(e.initial), g(e.value) + (e.at_bound ? " (at bound)" : ""),
+         g(e.std_error, "%.3g"),
+         std::isfinite(e.std_error) ? g(100 * e.std_error / std::abs(e.value), "%.3g") + " %" : "—",
+         std::isfinite(e.spread) ? g(100 * e.spread / std::abs(e.value), "%.3g") + " %" : "—"});
+  c.doc.table(
+      {"parameter", "unit", "initial", "estimate", "std. error", "rel. s.e.", "bootstrap spread"},
+      rows,
+      "Estimates. std. error: linearised (J^T J at the optimum); bootstrap spread: std of " +
+          std::to_string(d.bootstrap_refits) +
+          " re-fits on block-resampled segments, the honest uncertainty" +
+          (d.uncertainty_file.empty() ? std::string()
+                                      : " (written to `" + d.uncertainty_file + "`)") +
+          ".");
   std::vector<std::string> w;
   for (const auto& x : d.warnings) w.push_back("**warning:** " + x);
   for (const auto& x : d.data_warnings) w.push_back("data: " + x);
   for (const auto& x : d.data_alignment) w.push_back("data: " + x);
   if (!w.empty()) c.doc.bullets(w);
   rows.clear();
-  for (const auto& f : d.fit)
-    rows.push_back({f.output, g(f.estimation_pct, "%.4g"), g(f.validation_pct, "%.4g"),
-                    g(f.k_step_estimation_pct, "%.4g"), g(f.k_step_validation_pct, "%.4g")});
-  c.doc.table({"output", "estimation", "validation", "k-step estimation", "k-step validation"},
-              rows,
-              "Fit % = 100 (1 − ‖y − ŷ‖ / ‖y − ȳ‖). Estimation: multiple-shooting simulation; "
-              "validation: free run from a data-derived initial state; k-step: " +
-                  std::to_string(d.k_step) + "-sample-ahead predictions (" + g(d.k_step * d.Ts) +
-                  " s) from data-derived states.");
+  std::vector<std::string> head = {"output", "estimation (shooting)", "estimation (free run)",
+                                   "validation (free run)"};
+  for (double h : d.horizons_s) head.push_back(g(h) + " s ahead");
+  for (const auto& f : d.fit) {
+    std::vector<std::string> row = {f.output, g(f.estimation_pct, "%.4g"),
+                                    g(f.estimation_free_pct, "%.4g"), g(f.validation_pct, "%.4g")};
+    for (std::size_t h = 0; h < d.horizons_s.size(); ++h)
+      row.push_back(h < f.horizon_pct.size() ? g(f.horizon_pct[h], "%.4g") : "—");
+    rows.push_back(std::move(row));
+  }
+  c.doc.table(head, rows,
+              "Fit % = 100 (1 − ‖y − ŷ‖ / ‖y − ȳ‖). Shooting: each segment from its own "
+              "estimated state (flatters the model); free runs start from a state fitted to the "
+              "first " +
+                  g(d.lead_in_s) +
+                  " s (the lead-in, not scored); k-step: predictions from causal data-derived "
+                  "states on the " +
+                  (d.horizons_data.empty() ? std::string("validation") : d.horizons_data) +
+                  " data (kstep_*.csv).");
 }
 
 struct FitStats {

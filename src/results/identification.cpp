@@ -48,13 +48,16 @@ json dynamicJson(const DynamicRecord& d) {
                   {"value", e.value},
                   {"std_error", num(e.std_error)},
                   {"lower", num(e.lower)},
-                  {"upper", num(e.upper)}});
+                  {"upper", num(e.upper)},
+                  {"spread", num(e.spread)},
+                  {"at_bound", e.at_bound}});
   json jd;
   jd["estimates"] = je;
-  jd["delay_samples"] = d.delay_samples;
+  jd["delay_samples_h"] = d.delay_h;
+  jd["delay_samples_v"] = d.delay_v;
   jd["delay_search"] = json::array();
-  for (auto [delay, cost] : d.delay_search)
-    jd["delay_search"].push_back({{"delay", delay}, {"cost", cost}});
+  for (const auto& t : d.delay_search)
+    jd["delay_search"].push_back({{"delay_h", t.h}, {"delay_v", t.v}, {"cost", t.cost}});
   jd["correlation"] = d.correlation;
   jd["warnings"] = d.warnings;
   jd["data_warnings"] = d.data_warnings;
@@ -73,7 +76,10 @@ json dynamicJson(const DynamicRecord& d) {
   json jf = json::object();
   for (const auto& f : d.fit) {
     jf[f.output] = {{"estimation_pct", f.estimation_pct},
-                    {"k_step_estimation_pct", f.k_step_estimation_pct}};
+                    {"k_step_estimation_pct", f.k_step_estimation_pct},
+                    {"estimation_free_run_pct", num(f.estimation_free_pct)},
+                    {"horizon_pct", json::array()}};
+    for (double v : f.horizon_pct) jf[f.output]["horizon_pct"].push_back(num(v));
     if (std::isfinite(f.validation_pct))
       jf[f.output]["validation_pct"] = f.validation_pct,
       jf[f.output]["k_step_validation_pct"] = f.k_step_validation_pct;
@@ -82,18 +88,47 @@ json dynamicJson(const DynamicRecord& d) {
   jd["k_step"] = d.k_step;
   jd["wall_s"] = d.wall_s;
   jd["covariance_s"] = d.covariance_s;
+  jd["delay_search_s"] = d.delay_search_s;
+  jd["final_s"] = d.final_s;
+  jd["bootstrap_s"] = d.bootstrap_s;
+  jd["lead_in_s"] = d.lead_in_s;
+  jd["horizons_s"] = d.horizons_s;
+  jd["horizons_data"] = d.horizons_data;
+  jd["bootstrap_refits"] = d.bootstrap_refits;
+  jd["uncertainty_file"] = d.uncertainty_file;
   return jd;
 }
 
 DynamicRecord dynamicFrom(const json& jd) {
   DynamicRecord d;
-  for (const json& e : jd.at("estimates"))
-    d.estimates.push_back({e.at("key").get<std::string>(), e.at("unit").get<std::string>(),
-                           number(e, "initial"), number(e, "value"), number(e, "std_error"),
-                           number(e, "lower"), number(e, "upper")});
-  d.delay_samples = jd.at("delay_samples").get<int>();
-  for (const json& e : jd.at("delay_search"))
-    d.delay_search.emplace_back(e.at("delay").get<int>(), number(e, "cost"));
+  for (const json& e : jd.at("estimates")) {
+    ParameterEstimate pe{e.at("key").get<std::string>(),
+                         e.at("unit").get<std::string>(),
+                         number(e, "initial"),
+                         number(e, "value"),
+                         number(e, "std_error"),
+                         number(e, "lower"),
+                         number(e, "upper")};
+    if (e.contains("spread")) pe.spread = number(e, "spread");
+    if (e.contains("at_bound")) pe.at_bound = e.at("at_bound").get<bool>();
+    d.estimates.push_back(pe);
+  }
+  // Runs before per-input delays wrote one delay for both inputs.
+  if (jd.contains("delay_samples")) {
+    d.delay_h = d.delay_v = jd.at("delay_samples").get<int>();
+  } else {
+    d.delay_h = jd.at("delay_samples_h").get<int>();
+    d.delay_v = jd.at("delay_samples_v").get<int>();
+  }
+  for (const json& e : jd.at("delay_search")) {
+    if (e.contains("delay")) {
+      const int dl = e.at("delay").get<int>();
+      d.delay_search.push_back({dl, dl, number(e, "cost")});
+    } else {
+      d.delay_search.push_back(
+          {e.at("delay_h").get<int>(), e.at("delay_v").get<int>(), number(e, "cost")});
+    }
+  }
   d.correlation = jd.at("correlation").get<std::vector<std::vector<double>>>();
   d.warnings = jd.at("warnings").get<std::vector<std::string>>();
   d.data_warnings = jd.at("data_warnings").get<std::vector<std::string>>();
@@ -114,11 +149,27 @@ DynamicRecord dynamicFrom(const json& jd) {
   for (const char* y : kOutputNames)
     if (jd.at("fit").contains(y)) {
       const json& f = jd["fit"][y];
-      d.fit.push_back({y, number(f, "estimation_pct"), number(f, "k_step_estimation_pct"),
-                       number(f, "validation_pct"), number(f, "k_step_validation_pct")});
+      OutputFit of{y, number(f, "estimation_pct"), number(f, "k_step_estimation_pct"),
+                   number(f, "validation_pct"), number(f, "k_step_validation_pct")};
+      if (f.contains("estimation_free_run_pct"))
+        of.estimation_free_pct = number(f, "estimation_free_run_pct");
+      if (f.contains("horizon_pct"))
+        for (const json& v : f.at("horizon_pct"))
+          of.horizon_pct.push_back(v.is_null() ? std::nan("") : v.get<double>());
+      d.fit.push_back(std::move(of));
     }
   d.k_step = jd.at("k_step").get<int>();
   d.wall_s = number(jd, "wall_s"), d.covariance_s = number(jd, "covariance_s");
+  auto opt = [&](const char* k, double& v) {
+    if (jd.contains(k)) v = number(jd, k);
+  };
+  opt("delay_search_s", d.delay_search_s), opt("final_s", d.final_s);
+  opt("bootstrap_s", d.bootstrap_s), opt("lead_in_s", d.lead_in_s);
+  if (jd.contains("horizons_s")) d.horizons_s = jd.at("horizons_s").get<std::vector<double>>();
+  if (jd.contains("horizons_data")) d.horizons_data = jd.at("horizons_data").get<std::string>();
+  if (jd.contains("bootstrap_refits")) d.bootstrap_refits = jd.at("bootstrap_refits").get<int>();
+  if (jd.contains("uncertainty_file"))
+    d.uncertainty_file = jd.at("uncertainty_file").get<std::string>();
   return d;
 }
 }  // namespace

@@ -15,7 +15,8 @@ namespace tras::identify::test {
 
 struct SynthOptions {
   double duration = 30, Ts = 0.01;
-  int delay = 1;
+  int delay = 1;                               ///< samples, on u_h (and on u_v unless delay_v >= 0)
+  int delay_v = -1;                            ///< samples on u_v; < 0: the same as `delay`
   double angle_noise = 2e-4, rpm_noise = 3.0;  ///< white noise std (rad, rpm)
   std::uint64_t seed = 12345;
 };
@@ -68,7 +69,8 @@ inline Series makeSynthetic(const model::IntecoParams<double>& truth, const Synt
     uh = std::clamp(uh, -0.8, 0.8), uv = std::clamp(uv, -0.5, 1.0);
     s.s[kUh][k] = uh, s.s[kUv][k] = uv;
     cmd[k] = model::Input<double>(uh, uv);
-    const model::Input<double> u = cmd[std::max(0, k - o.delay)];
+    const int dv = o.delay_v >= 0 ? o.delay_v : o.delay;
+    const model::Input<double> u(cmd[std::max(0, k - o.delay)][0], cmd[std::max(0, k - dv)][1]);
     sim::rk4Step(m, x, u, o.Ts);
     m.project(x);
   }

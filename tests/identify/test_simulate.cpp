@@ -45,7 +45,7 @@ TEST(IdentifySimulation, IsTheSimulatorsRk4WithProjectionBitForBit) {
     const Series d = pushIntoStop();
     const model::State<double> x0 = m.stateFrom(0, 0, 0, 0, 0, 0);
     std::vector<model::State<double>> fit;
-    simulateRecord(m, x0, d, 0, d.size() - 1, 0, 2,
+    simulateRecord(m, x0, d, 0, d.size() - 1, Delays{}, 2,
                    [&](std::size_t, const model::State<double>& x) { fit.push_back(x); });
     sim::FixedStepper<model::IntecoModel<double>> st(m, sim::Method::Rk4, 2);
     model::State<double> x = x0;
@@ -72,12 +72,12 @@ TEST(IdentifySimulation, JetValuesMatchTheDoublesAndAClampedStateHasNoDerivative
   const model::IntecoModel<Jet> mj(pj);
   const model::State<double> x0 = m.stateFrom(0, 0, 0, 0, 0, 0);
   std::vector<model::State<double>> xs;
-  simulateRecord(m, x0, d, 0, 499, 0, 1,
+  simulateRecord(m, x0, d, 0, 499, Delays{}, 1,
                  [&](std::size_t, const model::State<double>& x) { xs.push_back(x); });
   model::State<Jet> xj0;
   for (int i = 0; i < model::kStates; ++i) xj0[i] = Jet(x0[i]);
   std::size_t checked = 0, free_moving = 0;
-  simulateRecord(mj, xj0, d, 0, 499, 0, 1, [&](std::size_t k, const model::State<Jet>& x) {
+  simulateRecord(mj, xj0, d, 0, 499, Delays{}, 1, [&](std::size_t k, const model::State<Jet>& x) {
     for (int i = 0; i < model::kStates; ++i)
       ASSERT_NEAR(x[i].a, xs[k][i], 1e-9 * (1 + std::abs(xs[k][i]))) << k << " " << i;
     if (x[model::kAlphaV].a == m.params().limits.alpha_v_max) {
