@@ -42,16 +42,22 @@ dynamic:
     g_s: {min: 0, max: 0.5}
     k_hv: {min: -0.1, max: 0.1}
     c_vh: {min: -0.1, max: 0.1}
+    # main.speed_offset: {min: -500, max: 500}   # rotor speed maps w' = scale w + offset
+    # tail.speed_scale: {min: 0.5, max: 2}       # (a steady rotor-speed bias)
     # also: l_t, l_m (thrust scales), E_h, k_c, a_h, a_v. A common scale of a plane's thrust arm,
     # inertia, friction and torques is not identifiable: keep l_t / l_m fixed when freeing those.
   outputs: {alpha_h: 1, alpha_v: 1, w_h: 1, w_v: 1}   # weights (residuals are divided by each output's std)
   segment_s: 5                      # multiple-shooting segments (initial states estimated)
-  delay: {initial: 0, min: 0, max: 3}   # transport delay (samples): integer search around the fit
+  delay: {initial: 0, min: 0, max: 3}   # transport delays (samples), searched per input;
+                                        # or {u_h: {initial, min, max}, u_v: {...}}
   substeps: 1                       # RK4 steps per sample
   continuity_weight: 10
   max_iterations: 100
   threads: 2
   k_step: 100                       # k-step-ahead fit horizon (samples) for drifting outputs
+  k_step_horizons_s: [0.1, 0.5, 1]  # kstep_validation.csv and the fit table's k-step columns
+  lead_in_s: 1                      # free runs start from a state fitted to the first second
+  bootstrap: {refits: 10}           # re-fits on resampled segments -> uncertainty.yaml
 static:                             # rotor characteristics from the measured tables
   tail: ../data/tras_static_tail_rotor.csv
   main: ../data/tras_static_main_rotor.csv

@@ -42,6 +42,7 @@ struct OutputFit {
 struct DelayTrial {
   int h = 0, v = 0;
   double cost = 0;
+  bool operator==(const DelayTrial&) const = default;
 };
 
 struct DynamicRecord {

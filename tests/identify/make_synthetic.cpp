@@ -1,6 +1,9 @@
 // Writes synthetic identification data (CSV: t, u_h, u_v, alpha_h, alpha_v, w_h_rpm, w_v_rpm)
 // from the `inteco` model with the truth of test_dynamic_fit.cpp (see synthetic.hpp).
-// Usage: identify_make_synthetic OUT.csv DURATION_S [DELAY_SAMPLES]
+// Usage: identify_make_synthetic OUT.csv DURATION_S [DELAY_SAMPLES] [--rig]
+// --rig: a record resembling a real rig's: delays 1 (u_h) and 2 (u_v) samples, the main rotor
+// 55 rpm faster and the tail rotor 2 % slower than their characteristics, the cable spring
+// (k_spring 0.004 N m/rad), an unmodelled main rotor-speed damping (a_v 1e-6) and 2.5x the noise.
 // scenarios/identify/synthetic_40s.csv: identify_make_synthetic
 // scenarios/identify/synthetic_40s.csv 40
 #include <cstdio>
@@ -26,12 +29,23 @@ int main(int argc, char** argv) {
   identify::test::SynthOptions o;
   o.duration = std::stod(argv[2]);
   if (argc > 3) o.delay = std::stoi(argv[3]);
+  const bool rig = argc > 4 && std::string(argv[4]) == "--rig";
+  if (rig) {
+    o.delay_v = 2;
+    truth.main = truth.main.mappedSpeed(1.0, 55.0);
+    truth.tail = truth.tail.mappedSpeed(0.98, 0.0);
+    truth.k_spring = 0.004;
+    truth.a_v = 1e-6;
+    o.angle_noise *= 2.5, o.rpm_noise *= 2.5;
+  }
   const identify::Series s = identify::test::makeSynthetic(truth, o);
   std::FILE* f = std::fopen(argv[1], "w");
   if (!f) return 1;
   std::fprintf(
-      f, "# synthetic inteco data (tests/identify/make_synthetic.cpp), delay %d samples; truth:",
-      o.delay);
+      f,
+      "# synthetic inteco data (tests/identify/make_synthetic.cpp), delay %d/%d samples%s; truth:",
+      o.delay, o.delay_v >= 0 ? o.delay_v : o.delay,
+      rig ? " (--rig: main speed +55 rpm, tail speed x0.98, k_spring 0.004, a_v 1e-6)" : "");
   for (auto [k, fac] : factors)
     std::fprintf(f, " %s=%.10g", k, identify::param(truth, identify::paramIndex(k)));
   std::fprintf(f, "\nt,u_h,u_v,alpha_h,alpha_v,w_h_rpm,w_v_rpm\n");

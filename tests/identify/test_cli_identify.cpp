@@ -9,6 +9,7 @@
 
 #include "config/csv.hpp"
 #include "config/model_file.hpp"
+#include "config/uncertainty_file.hpp"
 #include "util/file.hpp"
 
 namespace fs = std::filesystem;
@@ -34,10 +35,19 @@ TEST(IdentifyCli, SyntheticConfigRecoversTruthAndTheModelSimulates) {
       << slurp(out.string() + ".log");
   for (const char* f : {"model.yaml", "identification.json", "report.md", "fit_estimation.csv",
                         "fit_validation.csv", "static_fit.csv", "replay.yaml",
+                        "fit_estimation_free_run.csv", "kstep_validation.csv", "uncertainty.yaml",
                         "inputs/synthetic.yaml", "inputs/synthetic_40s.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto j = nlohmann::json::parse(slurp((out / "identification.json").string()));
-  EXPECT_EQ(j["dynamic"]["delay_samples"], 1);
+  EXPECT_EQ(j["dynamic"]["delay_samples_h"], 1);
+  EXPECT_EQ(j["dynamic"]["delay_samples_v"], 1);
+  EXPECT_GT(j["dynamic"]["fit"]["alpha_v"]["estimation_free_run_pct"].get<double>(), 90.0);
+  ASSERT_EQ(j["dynamic"]["fit"]["w_v_rpm"]["horizon_pct"].size(), 3u);
+  EXPECT_GT(j["dynamic"]["fit"]["w_v_rpm"]["horizon_pct"][0].get<double>(), 90.0);
+  // The uncertainty file loads against the model written beside it (names, nominal values).
+  const auto u = tras::config::loadUncertaintyFile((out / "uncertainty.yaml").string());
+  EXPECT_EQ(u.parameters.size(), j["dynamic"]["estimates"].size());
+  EXPECT_EQ(u.samples.size(), 10u);
   // The truth of make_synthetic.cpp (first line of the data file).
   const std::map<std::string, double> truth = {{"inv_I_h", 40700},       {"inv_I_v", 5490},
                                                {"D_h", 0.02735893623},   {"J_v", 0.02765343434},

@@ -58,6 +58,19 @@ const Case kCases[] = {
     {"  segment_s: -5\n", "", "", "dynamic.segment_s", "positive"},
     {"  segment_s: 0.015\n", "", "  resample: true\n  Ts: 0.01\n", "dynamic.segment_s",
      "at least two samples (2 x Ts = 0.020000 s)"},
+    {"  correlation_warning: 1.5\n", "", "", "dynamic.correlation_warning", "in (0, 1)"},
+    {"  k_step_stride: 0\n", "", "", "dynamic.k_step_stride", "1..100000"},
+    {"  k_step: 0\n", "", "", "dynamic.k_step", "1..100000"},
+    {"  k_step_horizons_s: []\n", "", "", "dynamic.k_step_horizons_s", "1..10 horizons"},
+    {"  k_step_horizons_s: [0.1, -1]\n", "", "", "dynamic.k_step_horizons_s[1]", "(0, 600]"},
+    {"  lead_in_s: -1\n", "", "", "dynamic.lead_in_s", "0..60 s"},
+    {"  bootstrap: {refits: 1}\n", "", "", "dynamic.bootstrap.refits", "at least 2"},
+    {"  bootstrap: {refits: -3}\n", "", "", "dynamic.bootstrap.refits", "0..1000"},
+    {"  bootstrap: {block_s: -1}\n", "", "", "dynamic.bootstrap.block_s", "0..3600"},
+    {"  bootstrap: {max_iterations: 0}\n", "", "", "dynamic.bootstrap.max_iterations", "1..10000"},
+    {"  bootstrap: {refit: 5}\n", "", "", "dynamic.bootstrap.refit", "unknown key"},
+    {"  delay: {u_h: {min: 2, max: 1}}\n", "", "", "dynamic.delay.u_h", "min <= initial"},
+    {"  delay: {u_h: {max: 2}, x: 1}\n", "", "", "dynamic.delay.x", "unknown key"},
     {"", "  loss: huber\n  loss_scale: 0\n", "", "static.loss_scale", "positive"},
     {"", "  loss: huber\n  loss_scale: -0.1\n", "", "static.loss_scale", "positive"},
 };
@@ -109,3 +122,43 @@ TEST(IdentifyConfig, CliExitsTwoAndWritesNoModel) {
   EXPECT_FALSE(fs::exists(out / "model.yaml"));
 }
 }  // namespace
+
+TEST(IdentifyConfig, SpeedMapsAndPerInputDelays) {
+  std::string text = config("  delay: {u_h: {initial: 1, min: 0, max: 3}, u_v: {max: 2}}\n");
+  const std::string free = "  free: {k_fh: {min: 0, max: 0.1}}\n";
+  auto with = [&](const std::string& f) {
+    std::string t = text;
+    t.replace(t.find(free), free.size(), f);
+    return t;
+  };
+  const auto c = tras::identify::loadIdentifyConfig(
+      writeConfig(
+          with("  free: {main.speed_offset: {min: -300, max: 300}, tail.speed_scale: {}}\n"),
+          "maps.yaml")
+          .string());
+  ASSERT_EQ(c.fit.free.size(), 2u);
+  EXPECT_EQ(c.fit.free[0].index, tras::identify::kMainOffset);
+  EXPECT_EQ(c.fit.free[1].index, tras::identify::kTailScale);
+  EXPECT_EQ(c.fit.free[1].lower, 0.5);  // a scale without bounds gets [0.5, 2]
+  EXPECT_EQ(c.fit.free[1].upper, 2.0);
+  EXPECT_EQ(c.fit.delay[0].initial, 1);
+  EXPECT_EQ(c.fit.delay[0].max, 3);
+  EXPECT_EQ(c.fit.delay[1].min, 0);
+  EXPECT_EQ(c.fit.delay[1].max, 2);
+  const std::pair<std::string, std::string> bad[] = {
+      {"  free: {main.speed_scale: {min: 0, max: 2}}\n", "min > 0 for a speed scale"},
+      {"  free: {main.speed_offset: {min: 10, max: 20}}\n", "lies outside [min, max]"},
+      {"  free: {main.speed_offset: {}, a_v: {}}\n", "rotor-speed damping a_v"},
+  };
+  int i = 0;
+  for (const auto& [f, frag] : bad) {
+    const fs::path p = writeConfig(with(f), "map_bad" + std::to_string(i++) + ".yaml");
+    try {
+      tras::identify::loadIdentifyConfig(p.string());
+      ADD_FAILURE() << "accepted: " << f;
+    } catch (const tras::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(frag), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("dynamic.free."), std::string::npos) << e.what();
+    }
+  }
+}

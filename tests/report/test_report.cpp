@@ -359,8 +359,9 @@ TEST(Report, IdentificationRunRendersItsRecordAndShowsFitsAndResiduals) {
       {"main speed_to_thrust", 2, {1e-6, 0, 0}, 0.25, 0.5, true, "Eq. 9", {2e-6, 0, 0}, 0.75, 1.5});
   results::DynamicRecord dyn;
   dyn.estimates.push_back({"J_v", "kg m^2", 0.03, 0.0275, 1e-4, 0.01, 0.1});
-  dyn.cost_initial = 12.5, dyn.cost_final = 0.25, dyn.delay_samples = 1;
-  dyn.fit.push_back({"alpha_h", 97.5, 96.25, std::nan(""), std::nan("")});
+  dyn.cost_initial = 12.5, dyn.cost_final = 0.25, dyn.delay_h = 1, dyn.delay_v = 2;
+  dyn.horizons_s = {0.5};
+  dyn.fit.push_back({"alpha_h", 97.5, 96.25, std::nan(""), std::nan(""), 88.5, {93.25}});
   rec.dynamic = dyn;
   results::writeIdentification(d, rec);
   writeManifest(d, results::RunKind::Identify, "synthetic");
@@ -374,7 +375,9 @@ TEST(Report, IdentificationRunRendersItsRecordAndShowsFitsAndResiduals) {
   EXPECT_NE(md.find("cost 12.5 → 0.25"), std::string::npos) << md;
   EXPECT_NE(md.find("| J_v | kg m^2 | 0.03 | 0.0275 | 0.0001 | 0.364 % |"), std::string::npos)
       << md;
-  EXPECT_NE(md.find("| alpha_h | 97.5 | — | 96.25 | — |"), std::string::npos) << md;
+  // Fit table: shooting, free run on estimation, free run on validation, k-step per horizon.
+  EXPECT_NE(md.find("| alpha_h | 97.5 | 88.5 | — | 93.25 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("u_h 1, u_v 2 samples"), std::string::npos) << md;
   EXPECT_NE(md.find("| main speed_to_thrust | 0.25 | 0.5 | yes | Eq. 9 | 0.75 | 1.5 |"),
             std::string::npos)
       << md;
