@@ -384,8 +384,8 @@ DynamicFitResult fitDynamic(const model::IntecoParams<double>& base, const Serie
   }
 
   // Delay search: a solve at the initial pair, then per input a walk of +-1 sample while the
-  // cost improves (each pair solved once, warm-started from the best; relative tolerance 1e-7),
-  // then a tight polish at the best pair.
+  // cost improves (each pair solved once, warm-started from the best, relative tolerance 1e-7,
+  // at most 15 iterations: enough to rank it), then a tight polish at the best pair.
   const bool search_h = data.has(kUh) && o.delay[0].max > o.delay[0].min;
   const bool search_v = data.has(kUv) && o.delay[1].max > o.delay[1].min;
   const bool searching = search_h || search_v;
@@ -431,7 +431,8 @@ DynamicFitResult fitDynamic(const model::IntecoParams<double>& base, const Serie
           const int cv = in == 0 ? c.h : c.v;
           if (cv < o.delay[in].min || cv > o.delay[in].max) break;
           if (tried.count({c.h, c.v})) break;
-          Solved s = run(c, best, 1e-7, o.max_iterations, "delay search");
+          // A neighbouring pair only has to be ranked: warm-started, 15 iterations at most.
+          Solved s = run(c, best, 1e-7, std::min(o.max_iterations, 15), "delay search");
           tried[{c.h, c.v}] = s.cost;
           res.delay_costs.emplace_back(c, s.cost);
           if (!(s.cost < best.cost)) break;

@@ -3,7 +3,8 @@
 // Usage: identify_make_synthetic OUT.csv DURATION_S [DELAY_SAMPLES] [--rig]
 // --rig: a record resembling a real rig's: delays 1 (u_h) and 2 (u_v) samples, the main rotor
 // 55 rpm faster and the tail rotor 2 % slower than their characteristics, the cable spring
-// (k_spring 0.004 N m/rad), an unmodelled main rotor-speed damping (a_v 1e-6) and 2.5x the noise.
+// (k_spring 0.004 N m/rad), an unmodelled main rotor-speed damping (a_v 1e-6) and 2.5x the noise;
+// k_hv and c_vh stay at the base model's values.
 // scenarios/identify/synthetic_40s.csv: identify_make_synthetic
 // scenarios/identify/synthetic_40s.csv 40
 #include <cstdio>
@@ -31,6 +32,8 @@ int main(int argc, char** argv) {
   if (argc > 3) o.delay = std::stoi(argv[3]);
   const bool rig = argc > 4 && std::string(argv[4]) == "--rig";
   if (rig) {
+    const auto base = std::get<model::IntecoModel<double>>(lm.model).params();
+    truth.k_hv = base.k_hv, truth.c_vh = base.c_vh;  // the reactions as the base model's
     o.delay_v = 2;
     truth.main = truth.main.mappedSpeed(1.0, 55.0);
     truth.tail = truth.tail.mappedSpeed(0.98, 0.0);
@@ -48,6 +51,7 @@ int main(int argc, char** argv) {
       rig ? " (--rig: main speed +55 rpm, tail speed x0.98, k_spring 0.004, a_v 1e-6)" : "");
   for (auto [k, fac] : factors)
     std::fprintf(f, " %s=%.10g", k, identify::param(truth, identify::paramIndex(k)));
+  if (rig) std::fprintf(f, " k_spring=0.004 a_v=1e-6 main.speed_offset=55 tail.speed_scale=0.98");
   std::fprintf(f, "\nt,u_h,u_v,alpha_h,alpha_v,w_h_rpm,w_v_rpm\n");
   for (std::size_t k = 0; k < s.size(); ++k)
     std::fprintf(f, "%.2f,%.7g,%.7g,%.7g,%.7g,%.5g,%.5g\n", s.t[k], s.s[0][k], s.s[1][k], s.s[2][k],
