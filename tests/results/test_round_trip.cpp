@@ -385,7 +385,7 @@ TEST(Identification, RecordRoundTrips) {
   dy.estimation_file = "data.csv", dy.Ts = 0.01, dy.segment_s = 0.5;
   dy.wall_s = 1.5, dy.covariance_s = 0.25;
   dy.fit.push_back({"alpha_h", 98.5, 97.25, 96.125, 95.5, 91.5, {99.5, kNaN}});
-  dy.fit.push_back({"w_v_rpm", 90, 80, kNaN, kNaN});
+  dy.fit.push_back({"w_v_rpm", 90, 80, kNaN, kNaN, kNaN, {}});
   r.dynamic = dy;
   writeIdentification(d, r);
   const IdentificationRecord b = readIdentification(d);
