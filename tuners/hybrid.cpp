@@ -48,12 +48,13 @@ std::vector<Point> HybridTuner::propose(std::size_t /*limit*/) {
   return {};
 }
 
-void HybridTuner::observe(const std::vector<Point>& /*batch*/, const std::vector<double>& costs) {
+void HybridTuner::observe(const std::vector<Point>& /*batch*/, const std::vector<double>& costs,
+                          const std::vector<double>& violations) {
   if (!polish_) {
-    pso_->tell(costs);
+    pso_->tell(costs, violations);
     if (pso_->done()) startPolish();
   } else {
-    polish_->tell(costs);
+    polish_->tell(costs, violations);
   }
 }
 

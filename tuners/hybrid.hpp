@@ -29,7 +29,8 @@ class HybridTuner : public Tuner {
 
  protected:
   std::vector<Point> propose(std::size_t limit) override;
-  void observe(const std::vector<Point>& batch, const std::vector<double>& costs) override;
+  void observe(const std::vector<Point>& batch, const std::vector<double>& costs,
+               const std::vector<double>& violations) override;
   bool finished() const override;
 
  private:

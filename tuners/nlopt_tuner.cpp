@@ -35,6 +35,7 @@ constexpr Algo kAlgos[] = {
     {"bobyqa", NLOPT_LN_BOBYQA, true},
     {"cobyla", NLOPT_LN_COBYLA, true},
     {"praxis", NLOPT_LN_PRAXIS, true},
+    {"auglag", NLOPT_AUGLAG, false},
 };
 
 constexpr struct {
@@ -44,6 +45,15 @@ constexpr struct {
 
 bool isMlsl(nlopt_algorithm a) {
   return a == NLOPT_G_MLSL_LDS || a == NLOPT_G_MLSL;
+}
+
+/// Algorithms around a local method (MLSL's searches, AUGLAG's subproblems).
+bool takesLocal(nlopt_algorithm a) {
+  return isMlsl(a) || a == NLOPT_AUGLAG;
+}
+
+bool takesConstraints(nlopt_algorithm a) {
+  return a == NLOPT_LN_COBYLA || a == NLOPT_GN_ISRES || a == NLOPT_AUGLAG;
 }
 
 std::string nloptName(nlopt_algorithm a) {
@@ -67,7 +77,7 @@ std::string validList() {
   for (const auto& a : kAlgos)
     s += std::string(s.empty() ? "" : ", ") + a.friendly + " (" + nlopt_algorithm_to_string(a.id) +
          ")";
-  return s + "; MLSL's local method as mlsl:<local>";
+  return s + "; MLSL's and AUGLAG's local method as mlsl:<local>, auglag:<local>";
 }
 
 struct Resolved {
@@ -94,14 +104,15 @@ Resolved resolve(const std::string& name) {
     throw std::invalid_argument(why + "; valid algorithms: " + validList());
   }
   Resolved r{a, nullptr, a->friendly};
-  if (isMlsl(a->id)) {
+  if (takesLocal(a->id)) {
     r.local = find(sub.empty() ? "subplex" : sub);
     if (!r.local || !r.local->local)
       throw std::invalid_argument("unknown local NLopt algorithm '" + sub + "' for " + a->friendly +
                                   "; valid: neldermead, subplex, bobyqa, cobyla, praxis");
     if (!sub.empty()) r.name += std::string(":") + r.local->friendly;
   } else if (!sub.empty()) {
-    throw std::invalid_argument("NLopt algorithm '" + name + "': only mlsl takes a ':<local>'");
+    throw std::invalid_argument("NLopt algorithm '" + name +
+                                "': only mlsl and auglag take a ':<local>'");
   }
   return r;
 }
@@ -115,6 +126,7 @@ struct Replay {
   nlopt_opt opt = nullptr;
   const std::vector<Point>* xs = nullptr;
   const std::vector<double>* fs = nullptr;
+  const std::vector<double>* vs = nullptr;
   double penalty = 0.0;
   std::size_t next = 0;
   bool stopped = false, diverged = false, has_pending = false;
@@ -139,12 +151,24 @@ double replayCallback(unsigned n, const double* x, double* /*grad*/, void* data)
   return r.penalty;
 }
 
+/// The violation told for x: NLopt evaluates the objective first, so x is normally the point
+/// the objective callback saw last; the pending point (not yet told) counts as feasible.
+double constraintCallback(unsigned n, const double* x, double* /*grad*/, void* data) {
+  const auto& r = *static_cast<const Replay*>(data);
+  const auto same = [&](std::size_t k) { return std::equal(x, x + n, (*r.xs)[k].begin()); };
+  if (r.next > 0 && r.next - 1 < r.vs->size() && same(r.next - 1)) return (*r.vs)[r.next - 1];
+  for (std::size_t k = std::min(r.next, r.vs->size()); k-- > 0;)
+    if (same(k)) return (*r.vs)[k];
+  return 0.0;
+}
+
 }  // namespace
 
 std::vector<std::string> NloptTuner::algorithms() {
   std::vector<std::string> v;
   for (const auto& a : kAlgos) v.push_back(a.friendly);
   v.push_back("mlsl:<local>");
+  v.push_back("auglag:<local>");
   return v;
 }
 
@@ -169,6 +193,7 @@ NloptTuner::NloptTuner(const std::string& algorithm, const Box& box, const Setti
   algorithm_ = r.algo->id;
   local_ = r.local ? static_cast<int>(r.local->id) : -1;
   uses_step_ = r.algo->local || r.local;
+  constrained_ = settings.constrained && takesConstraints(r.algo->id);
 
   detail::OptionReader opt(name_, settings.options);
   const double inf = std::numeric_limits<double>::infinity();
@@ -216,9 +241,11 @@ std::vector<Point> NloptTuner::propose(std::size_t /*limit*/) {
   return {next_};
 }
 
-void NloptTuner::observe(const std::vector<Point>& /*batch*/, const std::vector<double>& costs) {
+void NloptTuner::observe(const std::vector<Point>& /*batch*/, const std::vector<double>& costs,
+                         const std::vector<double>& violations) {
   xs_.push_back(next_);
   fs_.push_back(std::isfinite(costs.front()) ? costs.front() : penalty_);
+  vs_.push_back(std::isfinite(violations.front()) ? violations.front() : std::abs(penalty_));
   if (fs_.size() >= budget()) {
     finished_ = true;
     return;
@@ -235,10 +262,12 @@ void NloptTuner::run() {
   rp.opt = o.get();
   rp.xs = &xs_;
   rp.fs = &fs_;
+  rp.vs = &vs_;
   rp.penalty = penalty_;
   nlopt_set_lower_bounds(o.get(), box().lower().data());
   nlopt_set_upper_bounds(o.get(), box().upper().data());
   nlopt_set_min_objective(o.get(), replayCallback, &rp);
+  if (constrained_) nlopt_add_inequality_constraint(o.get(), constraintCallback, &rp, 0.0);
   nlopt_set_maxeval(o.get(), static_cast<int>(std::min<std::size_t>(budget(), INT_MAX)));
   nlopt_set_xtol_rel(o.get(), xtol_rel_);
   nlopt_set_ftol_rel(o.get(), ftol_rel_);

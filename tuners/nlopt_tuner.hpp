@@ -9,6 +9,8 @@
 //           G_MLSL, plain MLSL, likewise as "mlsl-rand")
 //   local:  neldermead = LN_NELDERMEAD, subplex = LN_SBPLX, bobyqa = LN_BOBYQA,
 //           cobyla = LN_COBYLA, praxis = LN_PRAXIS
+//   constrained: auglag = AUGLAG (augmented Lagrangian around a local method, Subplex by
+//           default, "auglag:<local>" for another)
 // Derivative-based NLopt algorithms are rejected (std::invalid_argument).
 //
 // ASK/TELL OVER A CALLBACK API, BY REPLAY. NLopt pulls points through a callback. Each time a
@@ -21,6 +23,11 @@
 // out before (std::logic_error on a mismatch: NLopt not deterministic). NLopt's generator is
 // per-thread and reseeded before every run, and every run completes inside one tell(), so tuners on
 // different threads do not interfere.
+//
+// CONSTRAINTS. With Settings::constrained, COBYLA, ISRES and AUGLAG get one inequality
+// constraint c(x) = violation(x) ≤ 0, replayed like the costs (NLopt evaluates the objective
+// first at each point; the constraint callback returns the violation told for that point).
+// Other algorithms see the cost only (the best is still ranked by Deb's rules).
 //
 // Non-finite costs reach NLopt as `penalty` (finite, so model-based methods stay finite).
 // Points are clamped into the box when handed out (NLopt sees its own point).
@@ -56,7 +63,8 @@ class NloptTuner : public Tuner {
 
  protected:
   std::vector<Point> propose(std::size_t limit) override;
-  void observe(const std::vector<Point>& batch, const std::vector<double>& costs) override;
+  void observe(const std::vector<Point>& batch, const std::vector<double>& costs,
+               const std::vector<double>& violations) override;
   bool finished() const override { return finished_; }
 
  private:
@@ -72,7 +80,8 @@ class NloptTuner : public Tuner {
   bool has_stopval_;
   unsigned population_;
   std::vector<Point> xs_;  // points NLopt asked for, as NLopt gave them
-  std::vector<double> fs_;
+  std::vector<double> fs_, vs_;
+  bool constrained_ = false;  // the inequality constraint is given to NLopt
   Point next_;
   bool finished_ = false;
   int result_ = 0;

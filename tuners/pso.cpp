@@ -41,6 +41,7 @@ PsoTuner::PsoTuner(const Box& box, const Settings& settings)
     }
   p_ = x_;
   pf_.assign(swarm_, std::numeric_limits<double>::infinity());
+  pv_.assign(swarm_, 0.0);
 }
 
 std::vector<Point> PsoTuner::propose(std::size_t limit) {
@@ -48,16 +49,18 @@ std::vector<Point> PsoTuner::propose(std::size_t limit) {
   return {x_.begin(), x_.begin() + static_cast<std::ptrdiff_t>(m)};
 }
 
-void PsoTuner::observe(const std::vector<Point>& /*batch*/, const std::vector<double>& costs) {
+void PsoTuner::observe(const std::vector<Point>& /*batch*/, const std::vector<double>& costs,
+                       const std::vector<double>& violations) {
   // Personal bests (costs are +inf for failures: never better than anything finite; the first
   // evaluation of a particle sets its personal best whatever the cost).
   for (std::size_t k = 0; k < costs.size(); ++k)
-    if (costs[k] < pf_[k] || moves_ == 0) {
+    if (better(costs[k], violations[k], pf_[k], pv_[k]) || moves_ == 0) {
       pf_[k] = costs[k];
+      pv_[k] = violations[k];
       p_[k] = x_[k];
     }
   for (std::size_t k = 0; k < swarm_; ++k)
-    if (pf_[k] < pf_[g_]) g_ = k;
+    if (better(pf_[k], pv_[k], pf_[g_], pv_[g_])) g_ = k;
   ++moves_;
   if (costs.size() == swarm_ && moves_ < iterations_) move();
 }

@@ -17,6 +17,9 @@
 //    c1 = c2 = 2.05 unless given, χ = 2/|2 − φ − √(φ² − 4φ)| with φ = c1 + c2 > 4 (χ ≈ 0.7298),
 //    and w = w_damp = 1 unless given.
 //
+// Constraints: personal and global bests by Deb's rules (tuner.hpp better()); without
+// violations the comparisons are the plain cost comparisons.
+//
 // Options: swarm (50), iterations (100), w (1), w_damp (0.99), c1 (2), c2 (2), vclamp (0.1),
 // constriction (0).
 #include "tuners/detail.hpp"
@@ -34,7 +37,8 @@ class PsoTuner : public Tuner {
 
  protected:
   std::vector<Point> propose(std::size_t limit) override;
-  void observe(const std::vector<Point>& batch, const std::vector<double>& costs) override;
+  void observe(const std::vector<Point>& batch, const std::vector<double>& costs,
+               const std::vector<double>& violations) override;
   bool finished() const override { return moves_ >= iterations_; }
 
  private:
@@ -45,8 +49,8 @@ class PsoTuner : public Tuner {
   double w_, w_damp_, c1_, c2_, chi_ = 1.0;
   std::vector<double> vmax_;
   std::vector<Point> x_, v_, p_;
-  std::vector<double> pf_;
-  std::size_t g_ = 0;  // index of the swarm's best personal best
+  std::vector<double> pf_, pv_;  // personal best cost and violation
+  std::size_t g_ = 0;            // index of the swarm's best personal best
 };
 
 }  // namespace tras::tuners

@@ -18,7 +18,8 @@ class RandomTuner : public Tuner {
 
  protected:
   std::vector<Point> propose(std::size_t limit) override;
-  void observe(const std::vector<Point>&, const std::vector<double>&) override {}
+  void observe(const std::vector<Point>&, const std::vector<double>&,
+               const std::vector<double>&) override {}
   bool finished() const override { return false; }
 
  private:
@@ -33,7 +34,8 @@ class LhsTuner : public Tuner {
 
  protected:
   std::vector<Point> propose(std::size_t limit) override;
-  void observe(const std::vector<Point>&, const std::vector<double>&) override {}
+  void observe(const std::vector<Point>&, const std::vector<double>&,
+               const std::vector<double>&) override {}
   bool finished() const override { return false; }
 
  private:

@@ -217,20 +217,33 @@ std::vector<Point> Tuner::ask() {
 }
 
 void Tuner::tell(const std::vector<double>& costs) {
+  tell(costs, {});
+}
+
+void Tuner::tell(const std::vector<double>& costs, const std::vector<double>& violations) {
   if (pending_.empty()) throw std::logic_error(name() + ": tell() without a pending ask()");
   if (costs.size() != pending_.size())
     throw std::invalid_argument(name() + ": tell() got " + std::to_string(costs.size()) +
                                 " costs for a batch of " + std::to_string(pending_.size()));
-  std::vector<double> clean(costs);
+  if (!violations.empty() && violations.size() != pending_.size())
+    throw std::invalid_argument(name() + ": tell() got " + std::to_string(violations.size()) +
+                                " violations for a batch of " + std::to_string(pending_.size()));
+  std::vector<double> clean(costs), viol(pending_.size(), 0.0);
+  for (std::size_t k = 0; k < violations.size(); ++k)
+    viol[k] = std::isnan(violations[k]) ? std::numeric_limits<double>::infinity()
+              : violations[k] > 0       ? violations[k]
+                                        : 0.0;
   for (std::size_t k = 0; k < clean.size(); ++k) {
     if (!std::isfinite(clean[k])) clean[k] = std::numeric_limits<double>::infinity();
-    if (clean[k] < best_.cost) best_ = {pending_[k], clean[k]};
+    if (!std::isfinite(clean[k])) continue;  // a failed evaluation never becomes the best
+    if (!best_.found() || better(clean[k], viol[k], best_.cost, best_.violation))
+      best_ = {pending_[k], clean[k], viol[k]};
   }
   std::vector<Point> batch = std::move(pending_);
   pending_.clear();
   evaluations_ += batch.size();
   ++iteration_;
-  observe(batch, clean);
+  observe(batch, clean, viol);
 }
 
 // ---- factory ---------------------------------------------------------------------------------

@@ -19,6 +19,13 @@
 // COSTS. Lower is better. A non-finite cost (NaN, ±inf: a failed evaluation) is the worst
 // possible value: it is stored as +inf, never becomes the best, and never reaches the algorithm's
 // arithmetic as NaN.
+//
+// CONSTRAINTS (optional). tell(costs, violations) passes a total constraint violation per point
+// (≥ 0; 0 = feasible; NaN or negative is stored as +inf resp. 0). Points are then ranked by
+// Deb's feasibility rules (better()): feasible beats infeasible, two infeasible points by the
+// smaller violation, two feasible ones by the cost. The best and PSO's personal/global bests use
+// that order; COBYLA, ISRES and AUGLAG hand the violation to NLopt as an inequality constraint.
+// tell(costs) is tell(costs, all zero): bit-identical to the unconstrained tuners.
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -58,14 +65,27 @@ struct Settings {
   std::size_t budget = 0;
   std::uint64_t seed = 1;
   std::map<std::string, double> options;
+  /// The caller tells violations (a constrained problem): COBYLA, ISRES and AUGLAG then give
+  /// NLopt the inequality constraint violation ≤ 0. Other tuners rank by Deb's rules either way.
+  bool constrained = false;
 };
 
 /// The best evaluated point so far. Before the first finite cost: x empty, cost = +inf.
 struct Best {
   Point x;
   double cost = std::numeric_limits<double>::infinity();
+  double violation = 0;  ///< total constraint violation of x (0: feasible)
   bool found() const { return !x.empty(); }
+  bool feasible() const { return violation == 0; }
 };
+
+/// Deb's rules: is (cost a, violation va) better than (b, vb)? Feasible (0) beats infeasible,
+/// infeasible ones by violation (ties by cost), feasible ones by cost. All zero: a < b.
+inline bool better(double a, double va, double b, double vb) {
+  if (va == 0 && vb == 0) return a < b;
+  if (va == 0 || vb == 0) return va == 0;
+  return va < vb || (va == vb && a < b);
+}
 
 /// Batch ask/tell minimiser. The base class does the bookkeeping (budget, pending batch, cost
 /// sanitising, best); an algorithm implements propose/observe/finished.
@@ -81,6 +101,8 @@ class Tuner {
   /// Costs of the last batch, in order. Wrong length: std::invalid_argument; nothing pending:
   /// std::logic_error.
   void tell(const std::vector<double>& costs);
+  /// Costs and total constraint violations (same length as the batch; empty = all feasible).
+  void tell(const std::vector<double>& costs, const std::vector<double>& violations);
   /// No further batch will be asked (budget spent or the algorithm has finished).
   bool done() const;
 
@@ -95,8 +117,10 @@ class Tuner {
   Tuner(const Box& box, std::size_t budget);  // budget 0: std::invalid_argument
   /// The next batch, 1..limit points (limit ≥ 1 is the budget left). Empty: finished.
   virtual std::vector<Point> propose(std::size_t limit) = 0;
-  /// Costs (+inf for non-finite) of the batch last proposed.
-  virtual void observe(const std::vector<Point>& batch, const std::vector<double>& costs) = 0;
+  /// Costs (+inf for non-finite) and violations (≥ 0, all 0 when unconstrained) of the batch
+  /// last proposed.
+  virtual void observe(const std::vector<Point>& batch, const std::vector<double>& costs,
+                       const std::vector<double>& violations) = 0;
   /// The algorithm has stopped on its own (the base adds the budget).
   virtual bool finished() const = 0;
 

@@ -172,7 +172,15 @@ void printSummary(const config::CampaignFile& c, const engine::CampaignResult& r
     if (p.values.empty()) std::printf("      (no best found)\n");
     for (std::size_t k = 0; k < p.values.size() && k < p.names.size(); ++k)
       std::printf("      %-32s = %.10g\n", p.names[k].c_str(), p.values[k]);
+    if (p.constrained)
+      std::printf("      requirements: %s (violation %.6g; %zu of %zu evaluations feasible)\n",
+                  p.feasible ? "met" : "NOT MET", p.violation, p.feasible_evaluations,
+                  p.evaluations);
   }
+  if (c.uncertainty.models > 0)
+    std::printf("  robust: %zu sampled models; spread over them in robust.json, robust.csv\n",
+                c.uncertainty.models);
+  for (const std::string& w : res.warnings) std::printf("  WARNING: %s\n", w.c_str());
   std::printf("  run directory: %s\n", res.run_dir.c_str());
   std::printf("  wrote %s, journal.jsonl, history.csv, best.json, best_controller.yaml, best/\n",
               fs::path(c.file).filename().string().c_str());

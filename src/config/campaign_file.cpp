@@ -1,6 +1,7 @@
 #include "config/campaign_file.hpp"
 
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -14,8 +15,29 @@ namespace tras::config {
 namespace {
 
 const char* const kPlanes[] = {"horizontal", "vertical"};
-const char* const kDilqrcFields[] = {
-    "Q11", "Q22", "Q33", "R", "q_i", "observer_factor", "Kb", "log10_Q11_over_R", "qi_over_Q11"};
+const char* const kDilqrcFields[] = {"Q11",
+                                     "Q22",
+                                     "Q33",
+                                     "R",
+                                     "q_i",
+                                     "observer_factor",
+                                     "Kb",
+                                     "log10_Q11_over_R",
+                                     "qi_over_Q11",
+                                     "observer_pole_factor1",
+                                     "observer_pole_factor2",
+                                     "observer_pole_factor3",
+                                     "kalman_Qn11",
+                                     "kalman_Qn22",
+                                     "kalman_Qn33",
+                                     "kalman_Rn11",
+                                     "kalman_Rn22"};
+/// The index a field addresses (pole k, Qn kk, Rn kk), -1 for other fields.
+int fieldIndex(const std::string& field) {
+  if (field.rfind("observer_pole_factor", 0) == 0) return field.back() - '1';
+  if (field.rfind("kalman_", 0) == 0) return field.back() - '1';
+  return -1;
+}
 const char* const kPids[] = {"h_to_uh", "v_to_uv", "h_to_uv", "v_to_uh"};
 const char* const kPidFields[] = {"kp", "ki", "kd", "tf"};
 
@@ -45,7 +67,11 @@ SearchParameter parameter(const Node& n, ControllerFile::Kind kind) {
   const std::string head = p.name.substr(0, dot), field = p.name.substr(dot + 1);
   if (kind == ControllerFile::Kind::Dilqrc) {
     p.plane = head == "horizontal" ? model::Plane::Horizontal : model::Plane::Vertical;
-    p.setting = static_cast<Setting>(indexOf(kDilqrcFields, field));
+    const int f = indexOf(kDilqrcFields, field);
+    p.setting = f >= 12  ? (field.compare(7, 2, "Qn") == 0 ? Setting::KalmanQn : Setting::KalmanRn)
+                : f >= 9 ? Setting::ObserverPoleFactor
+                         : static_cast<Setting>(f);
+    p.index = fieldIndex(field);
   } else {
     p.pid = indexOf(kPids, head);
     p.plane = (head == "h_to_uh" || head == "v_to_uh") ? model::Plane::Horizontal
@@ -182,12 +208,159 @@ Assessment assessment(const Node& a, const std::string& file) {
   if (a.has("paper")) r.paper_file = existingFile(a["paper"], file, "paper tables");
   return r;
 }
+Requirements requirements(const Node& n) {
+  n.allowOnly({"safety", "stability", "gain_margin_db", "phase_margin_deg", "settling_time",
+               "overshoot", "rise_time", "saturation"});
+  Requirements r;
+  r.enabled = true;
+  if (n.has("safety")) r.safety_export = n["safety"].choice({"export", "none"}) == "export";
+  if (n.has("stability")) r.stability = n["stability"].boolean();
+  const auto bound = [&](const char* key, std::optional<double>& v, bool positive) {
+    if (!n.has(key)) return;
+    v = n[key].number();
+    if (positive ? !(*v > 0) : !(*v >= 0))
+      n[key].fail(positive ? "expected a positive bound" : "expected a non-negative bound");
+  };
+  bound("gain_margin_db", r.gain_margin_db, false);
+  bound("phase_margin_deg", r.phase_margin_deg, false);
+  bound("settling_time", r.settling_time, true);
+  bound("overshoot", r.overshoot, false);
+  bound("rise_time", r.rise_time, true);
+  bound("saturation", r.saturation, false);
+  if (r.saturation && *r.saturation > 1) n["saturation"].fail("expected a share in [0, 1]");
+  if (!r.safety_export && !r.stability && !r.gain_margin_db && !r.phase_margin_deg &&
+      !r.settling_time && !r.overshoot && !r.rise_time && !r.saturation)
+    n.fail("expected at least one requirement");
+  return r;
+}
+
+/// A sampled parameter must exist in every campaign scenario's model (or be delay_samples).
+void checkModelParameter(const Node& at, const std::string& name,
+                         const std::vector<CampaignScenario>& scenarios) {
+  if (name == "delay_samples") return;
+  for (const auto& s : scenarios) {
+    bool ok = false;
+    std::string list;
+    for (const ParamInfo& p : parameterInfo(s.scenario.model.kind())) {
+      ok = ok || name == p.key;
+      list += (list.empty() ? "" : ", ") + std::string(p.key);
+    }
+    if (!ok)
+      at.fail("unknown parameter '" + name + "' of the " + s.scenario.model.kind() + " model in " +
+              s.scenario.model_file + "; expected delay_samples or one of " + list);
+  }
+}
+
+Uncertainty uncertainty(const Node& n, const std::string& file,
+                        const std::vector<CampaignScenario>& scenarios, std::uint64_t seed) {
+  n.allowOnly(
+      {"models", "seed", "aggregate", "level", "parameters", "normal", "file", "nominal_campaign"});
+  Uncertainty u;
+  u.seed = seed;
+  const int m = n["models"].integer();
+  if (m < 1 || m > 100000) n["models"].fail("expected a number of models in [1, 100000]");
+  u.models = static_cast<std::size_t>(m);
+  if (n.has("seed")) {
+    const int s = n["seed"].integer();
+    if (s < 0) n["seed"].fail("expected a non-negative seed");
+    u.seed = static_cast<std::uint64_t>(s);
+  }
+  if (n.has("aggregate")) {
+    const std::string a = n["aggregate"].choice({"mean", "worst", "cvar"});
+    u.aggregate = a == "mean"    ? Uncertainty::Aggregate::Mean
+                  : a == "worst" ? Uncertainty::Aggregate::Worst
+                                 : Uncertainty::Aggregate::Cvar;
+  }
+  if (n.has("level")) {
+    if (u.aggregate != Uncertainty::Aggregate::Cvar)
+      n["level"].fail("expected level only with aggregate: cvar");
+    u.level = n["level"].number();
+    if (!(u.level > 0 && u.level < 1)) n["level"].fail("expected a CVaR level in (0, 1)");
+  }
+  if (n.has("file"))
+    n["file"].fail(
+        "uncertainty files are not read yet (the identification's format is not merged); give "
+        "parameters: or normal: instead");
+  std::set<std::string> seen;
+  if (n.has("parameters")) {
+    const Node ps = n["parameters"];
+    if (!ps.isSequence() || ps.size() == 0)
+      ps.fail("expected a non-empty list of {name, range: [lo, hi]} or {name, relative: r}");
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const Node p = ps.at(i);
+      p.allowOnly({"name", "range", "relative"});
+      UncertainParameter up;
+      up.name = p["name"].string();
+      checkModelParameter(p["name"], up.name, scenarios);
+      if (!seen.insert(up.name).second) p["name"].fail("parameter '" + up.name + "' sampled twice");
+      if (p.has("range") == p.has("relative"))
+        p.fail("expected exactly one of range: [lo, hi] or relative: r");
+      if (p.has("range")) {
+        const Node r = p["range"];
+        if (!r.isSequence() || r.size() != 2) r.fail("expected [lo, hi]");
+        up.lower = r.at(0).number(), up.upper = r.at(1).number();
+        if (!(up.lower <= up.upper)) r.fail("expected lo <= hi");
+        if (up.name == "delay_samples" &&
+            (up.lower < 0 || up.lower != std::floor(up.lower) || up.upper != std::floor(up.upper)))
+          r.fail("expected whole, non-negative numbers of samples");
+      } else {
+        if (up.name == "delay_samples") p["relative"].fail("expected range: for delay_samples");
+        const double r = p["relative"].number();
+        if (!(r >= 0 && r < 1)) p["relative"].fail("expected a relative half-width in [0, 1)");
+        up.relative = true, up.lower = 1 - r, up.upper = 1 + r;
+      }
+      u.parameters.push_back(std::move(up));
+    }
+  }
+  if (n.has("normal")) {
+    const Node nm = n["normal"];
+    nm.allowOnly({"names", "mean", "covariance"});
+    const Node names = nm["names"];
+    if (!names.isSequence() || names.size() == 0) names.fail("expected a list of parameter names");
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const std::string name = names.at(i).string();
+      if (name == "delay_samples") names.at(i).fail("expected a model parameter (delay: range)");
+      checkModelParameter(names.at(i), name, scenarios);
+      if (!seen.insert(name).second) names.at(i).fail("parameter '" + name + "' sampled twice");
+      u.normal.names.push_back(name);
+    }
+    const std::size_t k = u.normal.names.size();
+    if (nm.has("mean")) {
+      const Node mean = nm["mean"];
+      if (!mean.isSequence() || mean.size() != k)
+        mean.fail("expected " + std::to_string(k) + " numbers");
+      for (std::size_t i = 0; i < k; ++i) u.normal.mean.push_back(mean.at(i).number());
+    }
+    const Node cov = nm["covariance"];
+    if (!cov.isSequence() || cov.size() != k)
+      cov.fail("expected a " + std::to_string(k) + " x " + std::to_string(k) + " matrix");
+    for (std::size_t i = 0; i < k; ++i) {
+      const Node row = cov.at(i);
+      if (!row.isSequence() || row.size() != k)
+        row.fail("expected a row of " + std::to_string(k) + " numbers");
+      std::vector<double> r;
+      for (std::size_t j = 0; j < k; ++j) r.push_back(row.at(j).number());
+      u.normal.covariance.push_back(std::move(r));
+    }
+    for (std::size_t i = 0; i < k; ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (u.normal.covariance[i][j] != u.normal.covariance[j][i])
+          cov.fail("expected a symmetric matrix");
+  }
+  if (u.parameters.empty() && u.normal.names.empty())
+    n.fail("expected parameters: or normal: (what to sample)");
+  if (n.has("nominal_campaign"))
+    u.nominal_campaign = existingFile(n["nominal_campaign"], file, "campaign");
+  return u;
+}
+
 }  // namespace
 
 CampaignFile loadCampaignFile(const std::string& file) {
   const Node root = Node::loadFile(file);
   root.allowOnly({"format", "name", "description", "scenarios", "controller", "mode", "search",
-                  "objective", "tuner", "budget", "seed", "threads", "assess"});
+                  "objective", "tuner", "budget", "seed", "threads", "requirements", "uncertainty",
+                  "assess"});
   if (root["format"].string() != "tras-campaign/1") root["format"].fail("expected tras-campaign/1");
   CampaignFile c;
   c.file = file;
@@ -256,6 +429,41 @@ CampaignFile loadCampaignFile(const std::string& file) {
       if ((p.setting == Setting::Q22 && n < 2) || (p.setting == Setting::Q33 && n < 3))
         se.fail("parameter '" + p.name + "' does not exist: the " + pname + " plant has " +
                 std::to_string(n) + " states");
+      using OK = control::ObserverSpec::Kind;
+      const OK kind = spec.observer.kind;
+      const char* has = kind == OK::Kalman  ? "a Kalman filter"
+                        : kind == OK::Poles ? "explicit poles"
+                                            : "observer: {factor: F}";
+      if (p.setting == Setting::ObserverPoleFactor) {
+        if (kind != OK::Poles)
+          se.at(i)["name"].fail("parameter '" + p.name +
+                                "' needs explicit observer poles in the base design's " + pname +
+                                " plane, which has " + has);
+        const auto np = static_cast<int>(spec.observer.poles.size());
+        if (p.index >= np)
+          se.at(i)["name"].fail("parameter '" + p.name + "': the " + pname + " observer has " +
+                                std::to_string(np) + " poles");
+        const std::complex<double> z = spec.observer.poles[p.index];
+        for (std::size_t j = 0; j < i; ++j) {
+          const SearchParameter& q = c.search[j];
+          if (q.setting == Setting::ObserverPoleFactor && q.plane == p.plane && z.imag() != 0 &&
+              spec.observer.poles[q.index] == std::conj(z))
+            se.at(i)["name"].fail("parameter '" + p.name + "': its pole is the conjugate of " +
+                                  q.name + "'s, which already scales both (pairs stay conjugate)");
+        }
+      }
+      if (p.setting == Setting::KalmanQn || p.setting == Setting::KalmanRn) {
+        if (kind != OK::Kalman)
+          se.at(i)["name"].fail("parameter '" + p.name +
+                                "' needs a Kalman observer in the base design's " + pname +
+                                " plane, which has " + has);
+        const Eigen::MatrixXd& M =
+            p.setting == Setting::KalmanQn ? spec.observer.Qn : spec.observer.Rn;
+        if (p.index >= M.rows())
+          se.at(i)["name"].fail("parameter '" + p.name + "': the " + pname + " Kalman " +
+                                (p.setting == Setting::KalmanQn ? "Qn" : "Rn") + " is " +
+                                std::to_string(M.rows()) + " x " + std::to_string(M.cols()));
+      }
       // Searching a factor on another observer kind would silently replace that observer.
       if (p.setting == Setting::ObserverFactor &&
           spec.observer.kind != control::ObserverSpec::Kind::Factor)
@@ -293,6 +501,9 @@ CampaignFile loadCampaignFile(const std::string& file) {
     c.threads = root["threads"].integer();
     if (c.threads < 0) root["threads"].fail("expected a non-negative thread count (0: all cores)");
   }
+  if (root.has("requirements")) c.requirements = requirements(root["requirements"]);
+  if (root.has("uncertainty"))
+    c.uncertainty = uncertainty(root["uncertainty"], file, c.scenarios, c.seed);
   if (root.has("assess")) c.assess = assessment(root["assess"], file);
   return c;
 }

@@ -13,6 +13,17 @@
 //   objective: {metric: st_plus_ov | {weighted: {iae, st, ov, tv, iac}},
 //               aggregate: sum | mean | max, failure_penalty, unsettled_penalty}
 //   tuner: {name, options: {key: number}}
+//   requirements (optional, constraints; every candidate ranked feasibility first):
+//     {safety: export (stability + GM/PM at export's thresholds), stability: true,
+//      gain_margin_db: min, phase_margin_deg: min (design model, sampled loop, the phase's
+//      plane), settling_time: max s, overshoot: max %, rise_time: max s, saturation: max share
+//      of samples (every scored plane, scenario and sampled model)}
+//   uncertainty (optional, robust tuning): {models: N, seed (campaign's), aggregate: mean |
+//     worst | cvar, level (cvar; 0.8: the mean of the worst 20 %), parameters: [{name,
+//     range: [lo, hi]} | {name, relative: r} (nominal·U(1 − r, 1 + r))], normal: {names,
+//     mean (nominal), covariance}, file: an uncertainty file (not read yet: refused),
+//     nominal_campaign: a campaign file tuned on the nominal models for the comparison};
+//     name delay_samples samples the transport delay (whole samples, uniform over the range)
 //   budget (evaluations; per plane in decoupled mode), seed, threads (0 = all cores)
 //   assess (optional): after tuning, the tuned controller (`label`) and baselines are run
 //     on `scenarios` [{file, paper}] (paper: the experiment key in the paper tables file);
@@ -25,13 +36,18 @@
 // Q33, R, q_i (sets the integral convention to explicit), observer_factor (observer poles =
 // factor × controller poles), Kb (back-calculation gain), and the non-redundant
 // log10_Q11_over_R (Q11 = 10^v·R, R as set by the base or an R parameter) and qi_over_Q11
-// (explicit q_i = v·Q11). CCPIDC: h_to_uh|v_to_uv|h_to_uv|v_to_uh . kp|ki|kd|tf; a PID belongs
-// to the plane of the input it drives (h_to_uh, v_to_uh: horizontal; v_to_uv, h_to_uv:
-// vertical). The tuner name is validated by engine::loadCampaign (config does not link the
-// tuners).
+// (explicit q_i = v·Q11); observer tuning beyond the factor: observer_pole_factor1..3 (base
+// observer: explicit poles; pole k and its conjugate partner scaled by the value, so pairs stay
+// conjugate; both poles of a pair cannot be searched), kalman_Qn11..33 and kalman_Rn11..22
+// (base observer: Kalman; the diagonal entries of Qn, Rn). A parameter that does not apply to
+// the base's observer kind (or names a pole/entry it does not have) is refused at load. CCPIDC:
+// h_to_uh|v_to_uv|h_to_uv|v_to_uh . kp|ki|kd|tf; a PID belongs to the plane of the input it drives
+// (h_to_uh, v_to_uh: horizontal; v_to_uv, h_to_uv: vertical). The tuner name is validated by
+// engine::loadCampaign (config does not link the tuners).
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,7 +77,10 @@ enum class Setting {
   ObserverFactor,
   Kb,
   Log10Q11OverR,
-  QiOverQ11,  // DILQRC
+  QiOverQ11,
+  ObserverPoleFactor,  // explicit observer poles: pole `index` (and its conjugate) × value
+  KalmanQn,            // Kalman observer: Qn(index, index)
+  KalmanRn,            // Kalman observer: Rn(index, index); DILQRC up to here
   Kp,
   Ki,
   Kd,
@@ -73,6 +92,7 @@ struct SearchParameter {
   model::Plane plane = model::Plane::Horizontal;  ///< the plane whose phase tunes it
   Setting setting = Setting::Q11;
   int pid = -1;                 ///< CCPIDC: 0 h_to_uh, 1 v_to_uv, 2 h_to_uv, 3 v_to_uh
+  int index = -1;               ///< observer pole / Qn / Rn diagonal index (0-based)
   double lower = 0, upper = 1;  ///< physical bounds
   SearchScale scale = SearchScale::Linear;
 };
@@ -85,6 +105,38 @@ struct Objective {
   /// Added to a plane's cost when it does not settle within the run (its ST is then the run
   /// length, which alone can make "never settle, never overshoot" look good under Eq. 23).
   double unsettled_penalty = 0.0;
+};
+
+/// Campaign requirements (constraints); thresholds as written (engine::requirementSet adds
+/// export's for `safety: export`).
+struct Requirements {
+  bool enabled = false;
+  bool safety_export = false, stability = false;
+  std::optional<double> gain_margin_db, phase_margin_deg;                 ///< lower bounds
+  std::optional<double> settling_time, overshoot, rise_time, saturation;  ///< upper bounds
+};
+
+/// One sampled model parameter: uniform over [lower, upper] (absolute) or over nominal·[1 − r,
+/// 1 + r] (relative); `delay_samples` is the scenario's transport delay (whole samples).
+struct UncertainParameter {
+  std::string name;
+  bool relative = false;
+  double lower = 0, upper = 0;  ///< absolute bounds, or 1 − r, 1 + r
+};
+/// Jointly normal parameters (mean: nominal unless given; covariance positive definite).
+struct NormalParameters {
+  std::vector<std::string> names;
+  std::vector<double> mean;  ///< empty: each scenario model's nominal values
+  std::vector<std::vector<double>> covariance;
+};
+struct Uncertainty {
+  std::size_t models = 0;  ///< 0: no robust tuning
+  std::uint64_t seed = 1;
+  enum class Aggregate { Mean, Worst, Cvar } aggregate = Aggregate::Mean;
+  double level = 0.8;  ///< CVaR level in (0, 1)
+  std::vector<UncertainParameter> parameters;
+  NormalParameters normal;
+  std::string nominal_campaign;  ///< resolved path ("" = none)
 };
 
 struct TunerChoice {
@@ -128,6 +180,8 @@ struct CampaignFile {
   std::size_t budget = 0;
   std::uint64_t seed = 1;
   int threads = 0;  ///< 0: all cores
+  Requirements requirements;
+  Uncertainty uncertainty;
   Assessment assess;
 };
 

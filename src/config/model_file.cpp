@@ -301,6 +301,24 @@ double parameterValue(const AnyModel& m, const std::string& key) {
   throw InputError("", "parameter '" + key + "'", "not a parameter of this model");
 }
 
+void setParameterValue(AnyModel& m, const std::string& key, double value) {
+  if (auto* pm = std::get_if<model::PaperModel<double>>(&m)) {
+    for (const auto& b : paperBindings())
+      if (key == b.info.key) {
+        pm->params().*(b.member) = value;
+        return;
+      }
+  } else {
+    auto& im = std::get<model::IntecoModel<double>>(m);
+    for (const auto& b : intecoBindings())
+      if (key == b.info.key) {
+        im.params().*(b.member) = value;
+        return;
+      }
+  }
+  throw InputError("", "parameter '" + key + "'", "not a parameter of this model");
+}
+
 LoadedModel loadModelFile(const std::string& file) {
   return load(Node::loadFile(file));
 }

@@ -31,6 +31,8 @@ struct ParamInfo {
 const std::vector<ParamInfo>& parameterInfo(const std::string& kind);
 /// Current value of a named parameter.
 double parameterValue(const AnyModel& m, const std::string& key);
+/// Sets a named parameter (robust tuning's sampled models); unknown key: InputError.
+void setParameterValue(AnyModel& m, const std::string& key, double value);
 
 /// Reads and validates a model file; every defect is an InputError naming file and key.
 LoadedModel loadModelFile(const std::string& file);

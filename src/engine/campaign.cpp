@@ -4,18 +4,21 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
 
 #include "engine/batch.hpp"
 #include "engine/problem.hpp"
+#include "engine/robust_spread.hpp"
 #include "engine/run_record.hpp"
 #include "results/journal.hpp"
 #include "results/names.hpp"
 #include "results/tuning_files.hpp"
 #include "util/error.hpp"
 #include "util/file.hpp"
+#include "util/format.hpp"
 #include "util/names.hpp"
 
 namespace tras::engine {
@@ -29,7 +32,16 @@ tuners::Settings settingsOf(const config::CampaignFile& c) {
   s.budget = c.budget;
   s.seed = c.seed;
   s.options = c.tuner.options;
+  s.constrained = requirementSet(c.requirements).any();
   return s;
+}
+
+/// The names of the requirements a score violates.
+json violatedJson(const RequirementScore& r) {
+  json v = json::array();
+  for (std::size_t i = 0; i < kRequirements; ++i)
+    if (r.amount[i] > 0) v.push_back(requirementName(static_cast<Requirement>(i)));
+  return v;
 }
 
 json planeJson(const PlaneSummary& p) {
@@ -43,13 +55,15 @@ json evalLine(const config::CampaignFile& c, std::size_t index, const TuningProb
   for (std::size_t k = 0; k < problem.parameters().size(); ++k)
     params[problem.parameters()[k].name] = values[k];
   json sc = json::array();
+  const std::size_t S = c.scenarios.size();
   for (std::size_t j = 0; j < s.scenarios.size(); ++j) {
     const ScenarioScore& r = s.scenarios[j];
-    json o = {{"file", fs::path(c.scenarios[j].file).filename().string()},
+    json o = {{"file", fs::path(c.scenarios[j % S].file).filename().string()},
               {"status", statusName(r.status)},
               {"cost", r.cost},
               {"horizontal", planeJson(r.horizontal)},
               {"vertical", planeJson(r.vertical)}};
+    if (c.uncertainty.models > 0) o["model"] = j / S;
     sc.push_back(std::move(o));
   }
   json line = {{"type", "eval"},
@@ -62,6 +76,11 @@ json evalLine(const config::CampaignFile& c, std::size_t index, const TuningProb
                {"scenarios", sc},
                {"cost", s.cost}};
   if (!s.failure.empty()) line["failure"] = s.failure;
+  if (c.requirements.enabled) {
+    line["violation"] = s.violation;
+    line["violated"] = violatedJson(s.requirements);
+  }
+  if (!s.model_costs.empty()) line["model_costs"] = s.model_costs;
   return line;
 }
 
@@ -85,6 +104,16 @@ void writeHistory(const fs::path& dir, const std::vector<HistoryRow>& rows) {
 }
 
 }  // namespace
+
+std::string PhaseResult::mostViolated() const {
+  std::string name;
+  std::size_t n = 0;
+  for (const auto& [k, v] : violated_counts)
+    if (v > n) name = k, n = v;
+  return name.empty() ? ""
+                      : name + " (" + std::to_string(n) + " of " + std::to_string(evaluations) +
+                            " evaluations)";
+}
 
 void validateTuner(const config::CampaignFile& c) {
   for (const PhasePlan& p : phasePlan(c)) {
@@ -172,9 +201,12 @@ class RunJournal {
     replaying_ = true;
   }
 
-  /// The costs of `batch` (phase, tuner iteration) if the journal holds it complete.
+  /// The costs of `batch` (phase, tuner iteration) if the journal holds it complete; its
+  /// violations and violated requirement names into the arguments.
   std::optional<std::vector<double>> replay(Phase phase, std::size_t it,
-                                            const std::vector<tuners::Point>& batch) {
+                                            const std::vector<tuners::Point>& batch,
+                                            std::vector<double>& violations,
+                                            std::vector<std::vector<std::string>>& violated) {
     if (!replaying_) return std::nullopt;
     std::size_t n = 0;
     while (cursor_ + n < old_.evals.size() && n < batch.size() &&
@@ -186,8 +218,12 @@ class RunJournal {
       return std::nullopt;
     }
     std::vector<double> costs(n);
+    violations.assign(n, 0.0);
+    violated.assign(n, {});
     for (std::size_t k = 0; k < n; ++k) {
       const json& e = old_.evals[cursor_ + k];
+      violations[k] = e.value("violation", 0.0);
+      if (e.contains("violated")) violated[k] = e.at("violated").get<std::vector<std::string>>();
       if (e.at("x").get<std::vector<double>>() != batch[k])
         throw InputError(path_.string(), "line " + std::to_string(cursor_ + k + 2),
                          "the journal's candidate differs from the tuner's (journal "
@@ -256,7 +292,20 @@ void writeBestFiles(const config::CampaignFile& c, const fs::path& dir, const st
                            {},
                            {}};
   for (const auto& p : res.phases) {
-    results::BestPhase bp{phaseName(p.phase), {}, p.x, p.cost, p.evaluations, p.iterations};
+    results::BestPhase bp;
+    bp.phase = phaseName(p.phase);
+    bp.x = p.x;
+    bp.cost = p.cost;
+    bp.evaluations = p.evaluations;
+    bp.iterations = p.iterations;
+    if (p.constrained) {
+      bp.requirements = true;
+      bp.feasible = p.feasible;
+      bp.violation = p.violation;
+      bp.feasible_evaluations = p.feasible_evaluations;
+      bp.violated_counts = p.violated_counts;
+      bp.most_violated = p.feasible ? "" : p.mostViolated();
+    }
     for (std::size_t k = 0; k < p.values.size(); ++k) bp.parameters[p.names[k]] = p.values[k];
     best.phases.push_back(std::move(bp));
   }
@@ -265,7 +314,7 @@ void writeBestFiles(const config::CampaignFile& c, const fs::path& dir, const st
   auto plane = [](const PlaneSummary& s) {
     return results::ScenarioOutcome::Plane{s.st, s.ov, s.iae};
   };
-  for (std::size_t j = 0; j < fin.scenarios.size(); ++j)
+  for (std::size_t j = 0; j < fin.scenarios.size() && j < c.scenarios.size(); ++j)
     best.tuned_on_scenarios.push_back({fs::path(c.scenarios[j].file).filename().string(),
                                        statusName(fin.scenarios[j].status), fin.scenarios[j].cost,
                                        plane(fin.scenarios[j].horizontal),
@@ -317,25 +366,47 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
     const TuningProblem problem(c, ctx, plan.phase, plan.params, current);
     const std::unique_ptr<tuners::Tuner> tuner =
         tuners::makeTuner(c.tuner.name, problem.box(), settingsOf(c));
+    const bool constrained = c.requirements.enabled;
+    PhaseResult pr;
+    pr.phase = plan.phase;
+    pr.constrained = constrained;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     while (!tuner->done()) {
       const std::vector<tuners::Point> batch = tuner->ask();
       const std::size_t it = tuner->iteration();
-      std::optional<std::vector<double>> costs = journal.replay(plan.phase, it, batch);
+      std::vector<double> violations;
+      std::vector<std::vector<std::string>> violated;
+      std::optional<std::vector<double>> costs =
+          journal.replay(plan.phase, it, batch, violations, violated);
       const bool replayed = costs.has_value();
       if (replayed) {
         index += batch.size(), res.replayed += batch.size();
       } else {
         const std::vector<CandidateScore> scores = problem.batchCost(batch, threads);
         costs.emplace(batch.size());
+        violations.assign(batch.size(), 0.0);
+        violated.assign(batch.size(), {});
         for (std::size_t k = 0; k < batch.size(); ++k) {
-          journal.append(
-              evalLine(c, index++, problem, it, batch[k], problem.physical(batch[k]), scores[k]));
+          const json line =
+              evalLine(c, index++, problem, it, batch[k], problem.physical(batch[k]), scores[k]);
+          journal.append(line);
           (*costs)[k] = scores[k].cost;
+          violations[k] = scores[k].violation;
+          if (line.contains("violated"))
+            violated[k] = line.at("violated").get<std::vector<std::string>>();
         }
         journal.flush();
         res.evaluations += batch.size();
       }
-      tuner->tell(*costs);
+      for (std::size_t k = 0; k < costs->size(); ++k) {
+        lo = std::min(lo, (*costs)[k]), hi = std::max(hi, (*costs)[k]);
+        if (violations[k] == 0) ++pr.feasible_evaluations;
+        for (const std::string& v : violated[k]) ++pr.violated_counts[v];
+      }
+      if (constrained)
+        tuner->tell(*costs, violations);
+      else
+        tuner->tell(*costs);
       double bb = costs->empty() ? 0 : (*costs)[0];
       for (double v : *costs) bb = std::min(bb, v);
       history.push_back(
@@ -350,13 +421,23 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
         return res;
       }
     }
-    PhaseResult pr;
-    pr.phase = plan.phase;
     for (const auto& p : problem.parameters()) pr.names.push_back(p.name);
     const tuners::Best b = tuner->best();
     pr.cost = b.cost;
+    pr.violation = b.violation;
+    pr.feasible = b.found() && b.feasible();
     pr.evaluations = tuner->evaluations();
     pr.iterations = tuner->iteration();
+    if (pr.evaluations > 1 && lo == hi)
+      res.warnings.push_back(std::string(phaseName(plan.phase)) + " phase: all " +
+                             std::to_string(pr.evaluations) + " candidates scored the same (" +
+                             util::messageNumber(lo) +
+                             "): the search parameters do not change the cost (a plane that "
+                             "never settles or always fails?)");
+    if (constrained && !pr.feasible)
+      res.warnings.push_back(
+          std::string(phaseName(plan.phase)) +
+          " phase: no feasible candidate found; most often violated: " + pr.mostViolated());
     if (b.found()) {
       pr.x = b.x;
       pr.values = problem.physical(b.x);
@@ -376,6 +457,21 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
     d.name = "best_design";
   }
   writeBestFiles(c, dir, hash, res, current, *ctx);
+  res.tuned_spec = current;
+  if (ctx->models > 0) {  // robust: the spread over the models, base / nominal best / robust
+    std::vector<std::pair<std::string, ControllerSpec>> ctrls{{"base", controllerSpec(c.base)}};
+    if (!c.uncertainty.nominal_campaign.empty()) {
+      const config::CampaignFile nc = loadCampaign(c.uncertainty.nominal_campaign);
+      RunOptions no;
+      no.results_root = (dir / "nominal").string();
+      no.run_id = "run";
+      no.threads = threads;
+      no.resume = fs::exists(dir / "nominal" / nc.name / "run" / results::file::kJournal);
+      ctrls.emplace_back("nominal", runCampaign(nc, no).tuned_spec);
+    }
+    ctrls.emplace_back("robust", current);
+    writeRobustSpread(dir, c, *ctx, ctrls, threads);
+  }
   writeTuneManifest(dir, c);
   res.completed = true;
   res.seconds = secondsSince(t_start);

@@ -23,6 +23,7 @@
 // the journal is cut after the last complete batch and the run continues. The result, and the
 // journal's evaluation lines, equal an uninterrupted run's.
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,14 @@ struct PhaseResult {
   std::vector<double> x, values;  ///< best, tuner coordinates and physical; empty if none
   double cost = 0;
   std::size_t evaluations = 0, iterations = 0;
+  // Requirements (constrained = the campaign has some): the best's feasibility, its total
+  // violation, how many evaluations were feasible and how often each requirement failed.
+  bool constrained = false, feasible = true;
+  double violation = 0;
+  std::size_t feasible_evaluations = 0;
+  std::map<std::string, std::size_t> violated_counts;
+  /// The requirement violated by the most evaluations, with its count ("" if none).
+  std::string mostViolated() const;
 };
 
 struct CampaignResult {
@@ -75,9 +84,12 @@ struct CampaignResult {
   bool completed = false;
   std::vector<PhaseResult> phases;
   config::ControllerFile tuned;  ///< base with every phase's best applied
+  ControllerSpec tuned_spec;     ///< the same as a spec (what the engine evaluates)
   std::size_t evaluations = 0;   ///< evaluations run now (not replayed)
   std::size_t replayed = 0;      ///< taken from the journal
   double seconds = 0;            ///< wall time of this call
+  /// No feasible candidate in a constrained phase; all candidates of a phase scored the same.
+  std::vector<std::string> warnings;
 };
 
 CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o = {});

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <exception>
 
+#include "engine/loop_analysis.hpp"
+#include "engine/uncertainty.hpp"
 #include "util/error.hpp"
 
 namespace tras::engine {
@@ -27,7 +29,36 @@ int planesScored(Phase p) {
 }
 
 PlaneSummary summary(const metrics::PlaneMetrics& m) {
-  return {m.settling_time, m.overshoot, m.iae};
+  return {m.settling_time, m.overshoot, m.iae, m.tv};
+}
+
+bool stepRequirements(const RequirementSet& r) {
+  return r.settling_time || r.overshoot || r.rise_time || r.saturation;
+}
+
+RequirementSet stepOnly(const RequirementSet& r) {
+  RequirementSet s = r;
+  s.stability = s.gain_margin = s.phase_margin = false;
+  return s;
+}
+
+/// The weighted sum/mean/max of entries [begin, end) (the nominal aggregation).
+double aggregate(const std::vector<ScenarioScore>& sc, const std::vector<double>& weights,
+                 std::size_t begin, std::size_t end, config::Objective::Aggregate a) {
+  double sum = 0, wsum = 0, mx = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const double w = weights[i];
+    sum += w * sc[i].cost, wsum += w;
+    mx = i == begin ? w * sc[i].cost : std::max(mx, w * sc[i].cost);
+  }
+  switch (a) {
+    case config::Objective::Aggregate::Sum:
+      return sum;
+    case config::Objective::Aggregate::Mean:
+      return wsum > 0 ? sum / wsum : 0;
+    default:
+      return mx;
+  }
 }
 
 }  // namespace
@@ -77,11 +108,29 @@ tuners::Box searchBox(const config::CampaignFile& c, const std::vector<std::size
 CampaignContext prepareContext(const config::CampaignFile& c) {
   CampaignContext ctx;
   ctx.objective = c.objective;
-  for (const auto& s : c.scenarios) {
-    checkSampleTime(s.scenario, c.base.Ts, c.controller_file);
-    ctx.scenarios.push_back(prepare(s.scenario, /*record_full=*/false));
-    ctx.weights.push_back(s.weight);
+  ctx.requirements = requirementSet(c.requirements);
+  ctx.uncertainty = c.uncertainty;
+  ctx.per_model = c.scenarios.size();
+  for (const auto& s : c.scenarios) checkSampleTime(s.scenario, c.base.Ts, c.controller_file);
+  if (c.base.kind == config::ControllerFile::Kind::Ccpidc && ctx.requirements.loops())
+    ctx.ccpidc_model = c.scenarios.front().scenario.model.model;
+  if (c.uncertainty.models == 0) {
+    for (const auto& s : c.scenarios) {
+      ctx.scenarios.push_back(prepare(s.scenario, /*record_full=*/false));
+      ctx.weights.push_back(s.weight);
+    }
+    return ctx;
   }
+  ctx.models = c.uncertainty.models;
+  auto sampled = std::make_shared<std::vector<config::Scenario>>();
+  sampled->reserve(ctx.models * ctx.per_model);
+  for (std::size_t m = 0; m < ctx.models; ++m)
+    for (config::Scenario& s : sampledScenarios(c, m)) sampled->push_back(std::move(s));
+  for (std::size_t k = 0; k < sampled->size(); ++k) {
+    ctx.scenarios.push_back(prepare((*sampled)[k], /*record_full=*/false));
+    ctx.weights.push_back(c.scenarios[k % ctx.per_model].weight);
+  }
+  ctx.sampled = std::move(sampled);
   return ctx;
 }
 
@@ -102,8 +151,38 @@ std::optional<AnyController> designCandidate(const ControllerSpec& c, std::strin
   return std::nullopt;
 }
 
+std::optional<AnyController> designCandidate(const ControllerSpec& c, const CampaignContext& ctx,
+                                             Phase phase, std::string* failure,
+                                             RequirementScore* loops) {
+  if (!ctx.requirements.loops()) return designCandidate(c, failure);
+  if (loops) *loops = uncheckable(ctx.requirements);
+  try {
+    if (c.kind == ControllerSpec::Kind::Ccpidc) {
+      std::optional<AnyController> ctrl = designCandidate(c, failure);
+      if (ctrl && ctx.ccpidc_model && loops) try {
+          *loops = loopScore({analyzeCcpidc(c.ccpidc, *ctx.ccpidc_model)}, ctx.requirements, "");
+        } catch (const std::exception&) {
+          // no hover trim: the loop stays uncheckable (infeasible), the design is valid
+        }
+      return ctrl;
+    }
+    BuiltController b = buildController(c);
+    if (loops)
+      *loops = loopScore(analyzeLoops(b), ctx.requirements,
+                         phase == Phase::Joint ? "" : phaseName(phase));
+    return std::move(b.controller);
+  } catch (const BuildError& e) {
+    if (failure) *failure = e.key() + ": " + e.what();
+  } catch (const std::exception& e) {
+    if (failure) *failure = e.what();
+  } catch (...) {
+    if (failure) *failure = "unknown design failure";
+  }
+  return std::nullopt;
+}
+
 ScenarioScore scoreScenario(const PreparedScenario& s, const AnyController& controller,
-                            const config::Objective& o, Phase phase) {
+                            const config::Objective& o, Phase phase, const RequirementSet* req) {
   ScenarioScore r;
   try {
     // One reusable evaluation per thread: its trace buffers are allocated once per thread,
@@ -120,10 +199,19 @@ ScenarioScore scoreScenario(const PreparedScenario& s, const AnyController& cont
       const double ch = planeCost(ev.horizontal, o), cv = planeCost(ev.vertical, o);
       r.cost = phase == Phase::Horizontal ? ch : phase == Phase::Vertical ? cv : ch + cv;
     }
+    if (req && stepRequirements(*req)) {
+      if (ev.failed) {
+        r.requirements = uncheckable(stepOnly(*req));
+      } else {
+        if (phase != Phase::Vertical) r.requirements.merge(stepScore(ev.horizontal, *req));
+        if (phase != Phase::Horizontal) r.requirements.merge(stepScore(ev.vertical, *req));
+      }
+    }
   } catch (const std::exception& e) {
     r.status = CandidateStatus::RunFailed;
     r.failure = e.what();
     r.cost = planesScored(phase) * 2.0 * o.failure_penalty;
+    if (req && stepRequirements(*req)) r.requirements = uncheckable(stepOnly(*req));
   }
   if (!std::isfinite(r.cost)) r.cost = planesScored(phase) * 2.0 * o.failure_penalty;
   return r;
@@ -138,27 +226,27 @@ ScenarioScore designFailureScore(const config::Objective& o, Phase phase,
   return r;
 }
 
-CandidateScore combine(std::vector<ScenarioScore> scenarios, const CampaignContext& ctx) {
+CandidateScore combine(std::vector<ScenarioScore> scenarios, const CampaignContext& ctx,
+                       const RequirementScore& loops) {
   CandidateScore c;
-  double sum = 0, wsum = 0, mx = 0;
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    const ScenarioScore& s = scenarios[i];
+  for (const ScenarioScore& s : scenarios) {
     if (static_cast<int>(s.status) > static_cast<int>(c.status)) c.status = s.status;
     if (c.failure.empty() && !s.failure.empty()) c.failure = s.failure;
-    const double w = ctx.weights[i];
-    sum += w * s.cost, wsum += w;
-    mx = i == 0 ? w * s.cost : std::max(mx, w * s.cost);
   }
-  switch (ctx.objective.aggregate) {
-    case config::Objective::Aggregate::Sum:
-      c.cost = sum;
-      break;
-    case config::Objective::Aggregate::Mean:
-      c.cost = wsum > 0 ? sum / wsum : 0;
-      break;
-    case config::Objective::Aggregate::Max:
-      c.cost = mx;
-      break;
+  const config::Objective::Aggregate a = ctx.objective.aggregate;
+  if (ctx.models == 0) {
+    c.cost = aggregate(scenarios, ctx.weights, 0, scenarios.size(), a);
+  } else {
+    const std::size_t S = ctx.per_model;
+    for (std::size_t m = 0; m * S < scenarios.size(); ++m)
+      c.model_costs.push_back(aggregate(scenarios, ctx.weights, m * S, (m + 1) * S, a));
+    c.cost = aggregateModels(c.model_costs, ctx.uncertainty.aggregate, ctx.uncertainty.level);
+  }
+  if (ctx.requirements.any()) {
+    c.requirements = loops;
+    if (c.status == CandidateStatus::DesignFailed) c.requirements = uncheckable(ctx.requirements);
+    for (const ScenarioScore& s : scenarios) c.requirements.merge(s.requirements);
+    c.violation = c.requirements.total();
   }
   c.scenarios = std::move(scenarios);
   return c;
@@ -167,12 +255,14 @@ CandidateScore combine(std::vector<ScenarioScore> scenarios, const CampaignConte
 CandidateScore scoreCandidate(const ControllerSpec& candidate, const CampaignContext& ctx,
                               Phase phase) {
   std::string failure;
-  const std::optional<AnyController> ctrl = designCandidate(candidate, &failure);
+  RequirementScore loops;
+  const std::optional<AnyController> ctrl =
+      designCandidate(candidate, ctx, phase, &failure, &loops);
   std::vector<ScenarioScore> s;
   for (const auto& p : ctx.scenarios)
-    s.push_back(ctrl ? scoreScenario(p, *ctrl, ctx.objective, phase)
+    s.push_back(ctrl ? scoreScenario(p, *ctrl, ctx.objective, phase, &ctx.requirements)
                      : designFailureScore(ctx.objective, phase, failure));
-  return combine(std::move(s), ctx);
+  return combine(std::move(s), ctx, loops);
 }
 
 }  // namespace tras::engine

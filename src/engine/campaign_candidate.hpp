@@ -13,6 +13,12 @@
 // plane (P = objective.failure_penalty; the engine's formula, scaled), a candidate whose design
 // throws (no Riccati solution, invalid gains, ...) costs 2P per plane on every scenario. The
 // scenario costs are aggregated with their weights: sum Σw·c, mean Σw·c/Σw, max max(w·c).
+// ROBUST (uncertainty: N models): the scenarios are run on every sampled model (model-major:
+// entry m·S + j), aggregated per model as above, then over the models (mean, worst, CVaR).
+// REQUIREMENTS: the design's loops (the phase's plane; joint: both) and every run's scored
+// plane(s) are checked (engine/requirements.hpp); the candidate's violation is the total
+// (0 = feasible), told to the tuner beside the cost.
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -21,6 +27,7 @@
 #include "config/campaign_file.hpp"
 #include "engine/controller.hpp"
 #include "engine/evaluate.hpp"
+#include "engine/requirements.hpp"
 #include "tuners/tuner.hpp"
 
 namespace tras::engine {
@@ -42,40 +49,56 @@ tuners::Box searchBox(const config::CampaignFile& c, const std::vector<std::size
 
 /// What the campaign evaluates against, prepared once.
 struct CampaignContext {
-  std::vector<PreparedScenario> scenarios;  ///< point into the CampaignFile's scenarios
+  std::vector<PreparedScenario> scenarios;  ///< S, or N·S on sampled models (model-major)
   std::vector<double> weights;
   config::Objective objective;
+  std::size_t per_model = 0;  ///< S (scenarios per model)
+  std::size_t models = 0;     ///< 0: the nominal models only
+  config::Uncertainty uncertainty;
+  std::shared_ptr<const std::vector<config::Scenario>> sampled;  ///< owns the sampled scenarios
+  RequirementSet requirements;
+  std::optional<config::AnyModel> ccpidc_model;  ///< the loop check's plant for a CCPIDC
 };
 /// Prepares the campaign's scenarios; a scenario whose sample time differs from the base
 /// controller's is an InputError (checkSampleTime).
 CampaignContext prepareContext(const config::CampaignFile& c);
 
 struct PlaneSummary {
-  double st = 0, ov = 0, iae = 0;
+  double st = 0, ov = 0, iae = 0, tv = 0;
 };
 struct ScenarioScore {
   CandidateStatus status = CandidateStatus::Ok;
   std::string failure;
   PlaneSummary horizontal, vertical;
-  double cost = 0;  ///< unweighted, the phase's plane(s)
+  double cost = 0;                ///< unweighted, the phase's plane(s)
+  RequirementScore requirements;  ///< step and saturation requirements of this run
 };
 struct CandidateScore {
   CandidateStatus status = CandidateStatus::Ok;  ///< worst over the scenarios
   std::string failure;                           ///< the first failure message
   std::vector<ScenarioScore> scenarios;
-  double cost = 0;  ///< aggregated, finite
+  double cost = 0;                  ///< aggregated, finite
+  RequirementScore requirements;    ///< loops and runs merged (largest amount per requirement)
+  double violation = 0;             ///< requirements.total(); 0 = feasible
+  std::vector<double> model_costs;  ///< robust: the cost on each sampled model
 };
 
 /// Design stage: the controller, or nullopt with the reason in `failure`.
 std::optional<AnyController> designCandidate(const ControllerSpec& c, std::string* failure);
-/// Run stage on one scenario.
+/// Design stage with the loop requirements of ctx (checked on the phase's loops) in `loops`.
+std::optional<AnyController> designCandidate(const ControllerSpec& c, const CampaignContext& ctx,
+                                             Phase phase, std::string* failure,
+                                             RequirementScore* loops);
+/// Run stage on one scenario (`req`: step requirements to check, or null).
 ScenarioScore scoreScenario(const PreparedScenario& s, const AnyController& controller,
-                            const config::Objective& o, Phase phase);
+                            const config::Objective& o, Phase phase,
+                            const RequirementSet* req = nullptr);
 /// A design failure scored on every scenario.
 ScenarioScore designFailureScore(const config::Objective& o, Phase phase,
                                  const std::string& failure);
-/// Aggregates scenario scores into the candidate's score.
-CandidateScore combine(std::vector<ScenarioScore> scenarios, const CampaignContext& ctx);
+/// Aggregates scenario scores (and the design's loop requirements) into the candidate's score.
+CandidateScore combine(std::vector<ScenarioScore> scenarios, const CampaignContext& ctx,
+                       const RequirementScore& loops = {});
 
 /// Serial design + runs + combine.
 CandidateScore scoreCandidate(const ControllerSpec& candidate, const CampaignContext& ctx,

@@ -1,6 +1,7 @@
 #include "engine/controller_spec.hpp"
 
 #include <cmath>
+#include <complex>
 
 #include "engine/design_plant.hpp"
 
@@ -74,6 +75,25 @@ void apply(ControllerSpec& c, const config::SearchParameter& p, double v) {
       break;
     case Setting::QiOverQ11:
       s.integral = control::IntegralWeight::Explicit, s.q_i = v * s.Q(0, 0);
+      break;
+    case Setting::ObserverPoleFactor: {
+      // Pole index and its conjugate partner by the same factor (the pair stays conjugate).
+      Eigen::VectorXcd& poles = s.observer.poles;
+      const std::complex<double> z = poles[p.index];
+      poles[p.index] = v * z;
+      if (z.imag() != 0)
+        for (Eigen::Index j = 0; j < poles.size(); ++j)
+          if (j != p.index && poles[j] == std::conj(z)) {
+            poles[j] = v * poles[j];
+            break;
+          }
+      break;
+    }
+    case Setting::KalmanQn:
+      s.observer.Qn(p.index, p.index) = v;
+      break;
+    case Setting::KalmanRn:
+      s.observer.Rn(p.index, p.index) = v;
       break;
     default:
       break;  // PID settings never reach a DILQRC (refused at load)

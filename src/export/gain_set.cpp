@@ -34,28 +34,8 @@ SourceFile hashed(const std::string& role, const std::string& path) {
 }
 
 void checkSafety(GainSet& s) {
-  const SafetyThresholds& t = s.thresholds;
-  char buf[256];
-  for (const LoopAnalysis& a : s.analysis) {
-    if (!(a.spectral_radius < t.max_spectral_radius)) {
-      std::snprintf(buf, sizeof buf,
-                    "%s: sampled closed loop on the design model has spectral radius %.6g "
-                    "(must be < %.6g)",
-                    a.name.c_str(), a.spectral_radius, t.max_spectral_radius);
-      s.violations.push_back(buf);
-    }
-    if (!a.has_margins) continue;
-    if (!(a.gain_margin_db >= t.min_gain_margin_db)) {
-      std::snprintf(buf, sizeof buf, "%s: gain margin %.4g dB below the threshold %.4g dB",
-                    a.name.c_str(), a.gain_margin_db, t.min_gain_margin_db);
-      s.violations.push_back(buf);
-    }
-    if (!(a.phase_margin_deg >= t.min_phase_margin_deg)) {
-      std::snprintf(buf, sizeof buf, "%s: phase margin %.4g deg below the threshold %.4g deg",
-                    a.name.c_str(), a.phase_margin_deg, t.min_phase_margin_deg);
-      s.violations.push_back(buf);
-    }
-  }
+  for (const engine::Violation& v : engine::checkLoops(s.analysis, s.thresholds))
+    s.violations.push_back(v.message);
   if (s.analysis.empty())
     s.violations.push_back(
         "ccpidc: a CCPIDC controller file has no design model and none was given (--model), so "

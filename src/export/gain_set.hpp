@@ -11,16 +11,14 @@
 
 #include "config/controller_file.hpp"
 #include "engine/loop_analysis.hpp"
+#include "engine/requirements.hpp"
 #include "runtime/gain_file.hpp"
 
 namespace tras::exporter {
 
-/// Safety thresholds on the sampled loop (what the runtime executes) on the design model.
-struct SafetyThresholds {
-  double min_gain_margin_db = 6.0;     ///< per plane, loop broken at the plant input
-  double min_phase_margin_deg = 30.0;  ///< per plane
-  double max_spectral_radius = 1.0;    ///< sampled closed loop: max |z| must be below this
-};
+/// Safety thresholds on the sampled loop on the design model (the engine's, shared with tuning
+/// requirements).
+using SafetyThresholds = engine::SafetyThresholds;
 
 /// Linear analysis of one loop at export time (the engine's, on the design model).
 using LoopAnalysis = engine::LoopAnalysis;

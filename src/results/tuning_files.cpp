@@ -31,12 +31,18 @@ void writeBest(const fs::path& file, const BestRecord& b) {
   for (const auto& p : b.phases) {
     json params = json::object();
     for (const auto& [k, v] : p.parameters) params[k] = v, all[k] = v;
-    phases.push_back({{"phase", p.phase},
-                      {"parameters", params},
-                      {"x", p.x},
-                      {"cost", p.cost},
-                      {"evaluations", p.evaluations},
-                      {"iterations", p.iterations}});
+    json ph = {{"phase", p.phase}, {"parameters", params},         {"x", p.x},
+               {"cost", p.cost},   {"evaluations", p.evaluations}, {"iterations", p.iterations}};
+    if (p.requirements) {
+      json counts = json::object();
+      for (const auto& [k, v] : p.violated_counts) counts[k] = v;
+      ph["requirements"] = {{"feasible", p.feasible},
+                            {"violation", p.violation},
+                            {"feasible_evaluations", p.feasible_evaluations},
+                            {"violated_counts", counts},
+                            {"most_violated", p.most_violated}};
+    }
+    phases.push_back(std::move(ph));
   }
   best["phases"] = phases;
   best["parameters"] = all;
@@ -60,12 +66,25 @@ BestRecord readBest(const fs::path& file) {
     b.tuner = j.at("tuner").get<std::string>();
     b.seed = j.at("seed").get<std::uint64_t>();
     b.controller = j.at("controller").get<std::string>();
-    for (const json& p : j.at("phases"))
-      b.phases.push_back({p.at("phase").get<std::string>(),
-                          p.at("parameters").get<std::map<std::string, double>>(),
-                          p.at("x").get<std::vector<double>>(), number(p, "cost"),
-                          p.at("evaluations").get<std::size_t>(),
-                          p.at("iterations").get<std::size_t>()});
+    for (const json& p : j.at("phases")) {
+      BestPhase ph;
+      ph.phase = p.at("phase").get<std::string>();
+      ph.parameters = p.at("parameters").get<std::map<std::string, double>>();
+      ph.x = p.at("x").get<std::vector<double>>();
+      ph.cost = number(p, "cost");
+      ph.evaluations = p.at("evaluations").get<std::size_t>();
+      ph.iterations = p.at("iterations").get<std::size_t>();
+      b.phases.push_back(std::move(ph));
+      if (!p.contains("requirements")) continue;
+      const json& r = p.at("requirements");
+      BestPhase& bp = b.phases.back();
+      bp.requirements = true;
+      bp.feasible = r.at("feasible").get<bool>();
+      bp.violation = number(r, "violation");
+      bp.feasible_evaluations = r.at("feasible_evaluations").get<std::size_t>();
+      bp.violated_counts = r.at("violated_counts").get<std::map<std::string, std::size_t>>();
+      bp.most_violated = r.at("most_violated").get<std::string>();
+    }
     for (const json& s : j.at("tuned_on_scenarios"))
       b.tuned_on_scenarios.push_back({s.at("file").get<std::string>(),
                                       s.at("status").get<std::string>(),

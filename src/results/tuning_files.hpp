@@ -17,6 +17,14 @@ struct BestPhase {
   std::vector<double> x;                     ///< the tuner's point
   double cost = 0;
   std::size_t evaluations = 0, iterations = 0;
+  // A campaign with requirements only (written then, absent otherwise): the best's
+  // feasibility and total violation, the feasible evaluations, per requirement the number of
+  // evaluations violating it, and the one violated most often when nothing was feasible.
+  bool requirements = false, feasible = true;
+  double violation = 0;
+  std::size_t feasible_evaluations = 0;
+  std::map<std::string, std::size_t> violated_counts;
+  std::string most_violated;
 };
 
 /// The tuned controller's outcome on one campaign scenario.

@@ -364,3 +364,91 @@ TEST(BadInput, NamesBudgetOptions) {
   t->ask();
   EXPECT_THROW(t->tell({1.0, 2.0}), std::invalid_argument);
 }
+
+// ---- constraints (Deb's rules) -----------------------------------------------------------------
+
+namespace {
+
+// min x² + y² subject to x + y ≥ 1: optimum (0.5, 0.5), cost 0.5; the unconstrained optimum
+// (0, 0) is infeasible.
+double violationOf(const tt::Point& x) {
+  return std::max(0.0, 1.0 - x[0] - x[1]);
+}
+
+Trace driveConstrained(tt::Tuner& t) {
+  Trace r;
+  for (int guard = 0; !t.done() && guard < 1000000; ++guard) {
+    auto batch = t.ask();
+    if (batch.empty()) break;
+    std::vector<double> c, v;
+    for (const auto& x : batch) c.push_back(sphere(x)), v.push_back(violationOf(x));
+    r.evaluations += batch.size();
+    r.batches.push_back(std::move(batch));
+    t.tell(c, v);
+  }
+  r.best = t.best();
+  return r;
+}
+
+}  // namespace
+
+TEST(Constraints, DebRules) {
+  EXPECT_TRUE(tt::better(5, 0, 1, 0.1));  // feasible beats infeasible whatever the cost
+  EXPECT_FALSE(tt::better(1, 0.1, 5, 0));
+  EXPECT_TRUE(tt::better(9, 0.1, 1, 0.2));  // infeasible: smaller violation
+  EXPECT_TRUE(tt::better(1, 0.2, 2, 0.2));  // equal violation: cost
+  EXPECT_TRUE(tt::better(1, 0, 2, 0));
+  EXPECT_FALSE(tt::better(2, 0, 1, 0));
+}
+
+TEST(Constraints, ZeroViolationsAreTheUnconstrainedRun) {
+  for (const char* name : {"pso", "hybrid", "cobyla", "isres", "lhs"}) {
+    auto a = tt::makeTuner(name, cube(2, -2, 2), {300, 3, {}});
+    auto b = tt::makeTuner(name, cube(2, -2, 2), {300, 3, {}});
+    const Trace ra = drive(*a, sphere);
+    Trace rb;
+    while (!b->done()) {
+      auto batch = b->ask();
+      std::vector<double> c;
+      for (const auto& x : batch) c.push_back(sphere(x));
+      rb.batches.push_back(batch);
+      b->tell(c, std::vector<double>(c.size(), 0.0));
+    }
+    EXPECT_EQ(ra.batches, rb.batches) << name;
+    EXPECT_EQ(ra.best.x, b->best().x) << name;
+  }
+}
+
+TEST(Constraints, PsoAndPopulationTunersReturnTheFeasibleOptimum) {
+  for (const char* name : {"pso", "hybrid", "hybrid:cobyla", "random", "lhs"}) {
+    auto t = tt::makeTuner(name, cube(2, -2, 2), {2000, 5, {}});
+    const Trace r = driveConstrained(*t);
+    EXPECT_TRUE(r.best.feasible()) << name;
+    EXPECT_EQ(r.best.violation, 0.0) << name;
+    EXPECT_GE(r.best.x[0] + r.best.x[1], 1.0) << name;
+    EXPECT_NEAR(r.best.cost, 0.5, name[0] == 'r' || name[0] == 'l' ? 0.1 : 0.01) << name;
+  }
+}
+
+TEST(Constraints, ConstrainedNloptAlgorithms) {
+  for (const char* name : {"cobyla", "isres", "auglag", "auglag:cobyla"}) {
+    tt::Settings s{3000, 2, {}};
+    s.constrained = true;
+    auto t = tt::makeTuner(name, cube(2, -2, 2), s);
+    const Trace r = driveConstrained(*t);
+    EXPECT_TRUE(r.best.feasible()) << name;
+    EXPECT_NEAR(r.best.cost, 0.5, 0.02) << name;
+  }
+}
+
+TEST(Constraints, InfeasibleEverywhereKeepsTheLeastViolation) {
+  auto t = tt::makeTuner("pso", cube(2, -2, 2), {400, 1, {{"swarm", 20}, {"iterations", 20}}});
+  while (!t->done()) {
+    auto batch = t->ask();
+    std::vector<double> c, v;
+    for (const auto& x : batch) c.push_back(-sphere(x)), v.push_back(10.0 - x[0] - x[1]);
+    t->tell(c, v);  // x + y ≥ 10 cannot be met in the box: the least violation is at (2, 2)
+  }
+  EXPECT_FALSE(t->best().feasible());
+  EXPECT_NEAR(t->best().violation, 6.0, 0.05);
+}
