@@ -31,7 +31,7 @@ struct ParamInfo {
 const std::vector<ParamInfo>& parameterInfo(const std::string& kind);
 /// Current value of a named parameter.
 double parameterValue(const AnyModel& m, const std::string& key);
-/// Sets a named parameter (robust tuning's sampled models); unknown key: InputError.
+/// Sets a named parameter (an InputError for a key the model kind does not have).
 void setParameterValue(AnyModel& m, const std::string& key, double value);
 
 /// Reads and validates a model file; every defect is an InputError naming file and key.

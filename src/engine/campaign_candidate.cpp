@@ -167,9 +167,10 @@ std::optional<AnyController> designCandidate(const ControllerSpec& c, const Camp
       return ctrl;
     }
     BuiltController b = buildController(c);
-    if (loops)
-      *loops = loopScore(analyzeLoops(b), ctx.requirements,
-                         phase == Phase::Joint ? "" : phaseName(phase));
+    if (loops) {
+      const std::string plane = phase == Phase::Joint ? "" : phaseName(phase);
+      *loops = loopScore(analyzeSampledLoops(b, plane), ctx.requirements, plane);
+    }
     return std::move(b.controller);
   } catch (const BuildError& e) {
     if (failure) *failure = e.key() + ": " + e.what();

@@ -53,6 +53,33 @@ std::vector<LoopAnalysis> analyzeLoops(const BuiltController& b) {
   return out;
 }
 
+std::vector<LoopAnalysis> analyzeSampledLoops(const BuiltController& b, const std::string& only) {
+  std::vector<LoopAnalysis> out;
+  if (b.coupled) {
+    LoopAnalysis a;
+    a.name = "coupled";
+    a.eig_sampled = eigs(b.coupled->sampled.A);
+    a.spectral_radius = spectralRadius(a.eig_sampled);
+    out.push_back(std::move(a));
+  }
+  for (std::size_t p = 0; p < b.designs.size(); ++p) {
+    const control::PlaneDesign& pd = b.designs[p];
+    LoopAnalysis a;
+    a.name = p == 0 ? "horizontal" : "vertical";
+    if (!only.empty() && a.name != only) continue;
+    a.eig_sampled = eigs(pd.sampled.A);
+    a.spectral_radius = spectralRadius(a.eig_sampled);
+    const control::Margins m =
+        control::margin(pd.sampled_loop.A, pd.sampled_loop.B, pd.sampled_loop.C, pd.sampled_loop.D,
+                        pd.sampled_loop.Ts);
+    a.has_margins = true;
+    a.gain_margin_db = m.gain_margin_db, a.gm_frequency = m.gm_frequency;
+    a.phase_margin_deg = m.phase_margin_deg, a.pm_frequency = m.pm_frequency;
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
 Eigen::MatrixXd ccpidcClosedLoop(const runtime::CcpidcGains& g, const Eigen::MatrixXd& Ad,
                                  const Eigen::MatrixXd& Bd, const Eigen::MatrixXd& C) {
   const runtime::PidTerm* terms[4] = {&g.h_to_uh, &g.v_to_uv, &g.h_to_uv, &g.v_to_uh};

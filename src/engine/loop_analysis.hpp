@@ -25,6 +25,10 @@ struct LoopAnalysis {
 
 /// One entry per plane (horizontal, vertical) or one "coupled"; empty for a CCPIDC.
 std::vector<LoopAnalysis> analyzeLoops(const BuiltController& b);
+/// Only what the safety check reads (sampled eigenvalues, spectral radius, sampled margins; the
+/// same numbers as analyzeLoops), for the plane named `only` ("" = all): tuning's requirements.
+std::vector<LoopAnalysis> analyzeSampledLoops(const BuiltController& b,
+                                              const std::string& only = "");
 
 /// The sampled CCPIDC loop as runtime::Ccpidc executes it unsaturated, with r = 0, on the
 /// discrete plant (Ad, Bd, C the two angle rows): z[k+1] = M z[k], z = [x; I (2); D (4, in the

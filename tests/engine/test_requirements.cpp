@@ -132,6 +132,24 @@ TEST(Requirements, LoopCheckMessagesAndAmounts) {
   EXPECT_TRUE(engine::checkLoops({a}, {}).empty());
 }
 
+TEST(Requirements, TuningsLoopAnalysisGivesExportsNumbers) {
+  const auto cf = config::loadControllerFile(kSrc + "/scenarios/controllers/dilqrc_paper.yaml");
+  const auto b = engine::buildController(cf);
+  const auto full = engine::analyzeLoops(b);
+  const auto fast = engine::analyzeSampledLoops(b);
+  ASSERT_EQ(full.size(), 2u);
+  ASSERT_EQ(fast.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(fast[i].name, full[i].name);
+    EXPECT_EQ(fast[i].spectral_radius, full[i].spectral_radius);
+    EXPECT_EQ(fast[i].gain_margin_db, full[i].gain_margin_db);
+    EXPECT_EQ(fast[i].phase_margin_deg, full[i].phase_margin_deg);
+  }
+  const auto v = engine::analyzeSampledLoops(b, "vertical");
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].phase_margin_deg, full[1].phase_margin_deg);
+}
+
 TEST(Requirements, StepScoreIsRelativeExcess) {
   config::Requirements r;
   r.enabled = true, r.settling_time = 2.0, r.overshoot = 10.0, r.saturation = 0.1;
