@@ -309,12 +309,17 @@ void writeBestFiles(const config::CampaignFile& c, const fs::path& dir, const st
     for (std::size_t k = 0; k < p.values.size(); ++k) bp.parameters[p.names[k]] = p.values[k];
     best.phases.push_back(std::move(bp));
   }
-  // The tuned controller on every scenario, both planes.
-  const CandidateScore fin = scoreCandidate(tuned, ctx, Phase::Joint);
+  // The tuned controller on every scenario, both planes, on the nominal models (a robust
+  // campaign's spread over its sampled models is in robust.json).
+  config::CampaignFile nominal = c;
+  nominal.uncertainty.models = 0;
+  const CandidateScore fin =
+      ctx.models == 0 ? scoreCandidate(tuned, ctx, Phase::Joint)
+                      : scoreCandidate(tuned, prepareContext(nominal), Phase::Joint);
   auto plane = [](const PlaneSummary& s) {
     return results::ScenarioOutcome::Plane{s.st, s.ov, s.iae};
   };
-  for (std::size_t j = 0; j < fin.scenarios.size() && j < c.scenarios.size(); ++j)
+  for (std::size_t j = 0; j < fin.scenarios.size(); ++j)
     best.tuned_on_scenarios.push_back({fs::path(c.scenarios[j].file).filename().string(),
                                        statusName(fin.scenarios[j].status), fin.scenarios[j].cost,
                                        plane(fin.scenarios[j].horizontal),

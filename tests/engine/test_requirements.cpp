@@ -362,34 +362,45 @@ TEST(ObserverTuning, ParametersOfAnotherObserverKindAreRefused) {
                 "search:\n  - {name: vertical.observer_pole_factor1, lower: 0.1, upper: 1}\n")));
       },
       "search[0].name", "needs explicit observer poles");
-  // A Qn entry the filter does not have.
+  // An Rn entry the filter does not have (angle and rotor speed measured: Rn is 2 x 2).
   expectInputError(
       [&] {
         engine::loadCampaign(writeCampaign(
             "k_big.yaml",
             withBase(
                 campaignText("", "lhs", "{}", 4,
-                             "search:\n  - {name: vertical.kalman_Rn22, lower: 0.1, upper: 1}\n"),
+                             "search:\n  - {name: vertical.kalman_Rn22, lower: 0.1, upper: 1}\n"
+                             "  - {name: horizontal.kalman_Rn22, lower: 0.1, upper: 1}\n"),
                 kSrc + "/scenarios/controllers/dilqrc_inteco_hover.yaml")));
       },
-      "search[0].name", "Rn is 1 x 1");
+      "search[1].name", "needs a Kalman observer");
+  // ... and one it has is accepted (the horizontal plane's base is a factor observer).
+  EXPECT_NO_THROW(engine::loadCampaign(writeCampaign(
+      "k_ok.yaml",
+      withBase(campaignText("", "lhs", "{}", 4,
+                            "search:\n  - {name: vertical.kalman_Rn22, lower: 0.1, upper: 1}\n"),
+               kSrc + "/scenarios/controllers/dilqrc_inteco_hover.yaml"))));
 }
 
 TEST(ObserverTuning, ACampaignWhoseCandidatesAllScoreTheSameWarns) {
-  // Kb only acts while the actuator saturates; a 0.05 rad step never saturates it.
-  std::ofstream(tmpDir() / "small.yaml")
-      << "format: tras-scenario/1\nname: small\nplant: {model: " << kSrc
-      << "/scenarios/models/inteco.yaml, integrator: rk4, substeps: 1}\nTs: 0.01\nduration: 4\n"
+  // The paper model's planes are decoupled: with no horizontal step the azimuth stays at rest
+  // whatever its gains, so every horizontal candidate scores the same.
+  std::ofstream(tmpDir() / "rest.yaml")
+      << "format: tras-scenario/1\nname: rest\nplant: {model: " << kSrc
+      << "/scenarios/models/paper.yaml, integrator: rk4, substeps: 1}\nTs: 0.01\nduration: 3\n"
          "initial_state: {alpha_h: 0, alpha_v: 0}\nreference:\n"
-         "  horizontal: {type: step, time: 0, initial: 0, final: 0.05}\n"
-         "  vertical: {type: step, time: 0, initial: 0, final: 0.0}\n"
-         "actuator: {u_h: [-1, 1], u_v: [-1, 1]}\n";
+         "  horizontal: {type: constant, value: 0}\n"
+         "  vertical: {type: step, time: 0, initial: 0, final: 0.1}\n";
   std::string text = campaignText("", "lhs", "{}", 6,
-                                  "search:\n  - {name: horizontal.Kb, lower: 0.5, upper: 2}\n");
-  text.replace(text.find("step8.yaml"), 10, "small.yaml");
+                                  "search:\n  - {name: horizontal.Q11, lower: 50, upper: 500}\n");
+  text.replace(text.find("step8.yaml"), 10, "rest.yaml");
   const auto c = engine::loadCampaign(writeCampaign("same.yaml", text));
   const auto r = engine::runCampaign(c, opts("same"));
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_NE(r.warnings[0].find("all 6 candidates scored the same"), std::string::npos)
       << r.warnings[0];
+  // A campaign whose candidates differ does not warn (the margin test's runs above).
+  const auto d =
+      engine::loadCampaign(writeCampaign("differ.yaml", campaignText("", "lhs", "{}", 6)));
+  EXPECT_TRUE(engine::runCampaign(d, opts("differ")).warnings.empty());
 }

@@ -59,11 +59,13 @@ const std::string kUncertainty =
 
 std::string campaignText(const std::string& extra, const std::string& search, int budget,
                          const std::string& tuner = "pso",
-                         const std::string& options = "{swarm: 6, iterations: 3}") {
+                         const std::string& options = "{swarm: 6, iterations: 3}",
+                         const std::string& metric = "st_plus_ov") {
   return "format: tras-campaign/1\nname: rob\nscenarios:\n  - {file: step6.yaml}\n"
          "controller: {base: " +
          kSrc + "/scenarios/controllers/dilqrc_paper.yaml}\n" + search +
-         "objective: {metric: st_plus_ov, unsettled_penalty: 100}\n"
+         "objective: {metric: " + metric +
+         ", unsettled_penalty: 100}\n"
          "tuner: {name: " +
          tuner + ", options: " + options + "}\nbudget: " + std::to_string(budget) +
          "\nseed: 5\nthreads: 2\n" + extra;
@@ -193,19 +195,21 @@ TEST(Robust, IdenticalForOneTwoFourThreadsAndAfterResume) {
 }
 
 TEST(Robust, WorstCaseOptimumDiffersFromTheNominalAndIsBetterOnTheWorstModel) {
-  // Horizontal plane only, an aggressive-to-gentle range of Q11/R; the models carry up to 8
-  // samples of transport delay and ±30 % azimuth inertia and friction. The same 16 LHS points
-  // are scored nominally and over the models (worst case).
+  // Horizontal plane only, an aggressive-to-gentle range of Q11/R scored by IAE; the models
+  // carry up to 6 samples of transport delay and ±30 % azimuth inertia and friction. The same 16
+  // LHS points are scored nominally and over the models (worst case): fast gains win nominally,
+  // the delayed models punish them.
   const std::string search =
       "search:\n  - {name: horizontal.log10_Q11_over_R, lower: 1, upper: 5}\n";
   const std::string unc =
       "uncertainty:\n  models: 6\n  aggregate: worst\n  parameters:\n"
       "    - {name: E_h, relative: 0.3}\n    - {name: D_h, relative: 0.3}\n"
-      "    - {name: k_fh, relative: 0.3}\n    - {name: delay_samples, range: [0, 8]}\n";
-  const auto nom =
-      engine::loadCampaign(writeCampaign("nom.yaml", campaignText("", search, 16, "lhs", "{}")));
-  const auto rob =
-      engine::loadCampaign(writeCampaign("wc.yaml", campaignText(unc, search, 16, "lhs", "{}")));
+      "    - {name: k_fh, relative: 0.3}\n    - {name: delay_samples, range: [0, 6]}\n";
+  const std::string iae = "{weighted: {iae: 1}}";
+  const auto nom = engine::loadCampaign(
+      writeCampaign("nom.yaml", campaignText("", search, 16, "lhs", "{}", iae)));
+  const auto rob = engine::loadCampaign(
+      writeCampaign("wc.yaml", campaignText(unc, search, 16, "lhs", "{}", iae)));
   const auto rn = engine::runCampaign(nom, opts("nom"));
   const auto rr = engine::runCampaign(rob, opts("wc"));
   ASSERT_TRUE(rn.completed && rr.completed);

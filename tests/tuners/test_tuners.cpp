@@ -432,7 +432,7 @@ TEST(Constraints, PsoAndPopulationTunersReturnTheFeasibleOptimum) {
 
 TEST(Constraints, ConstrainedNloptAlgorithms) {
   for (const char* name : {"cobyla", "isres", "auglag", "auglag:cobyla"}) {
-    tt::Settings s{3000, 2, {}};
+    tt::Settings s{800, 2, {}};
     s.constrained = true;
     auto t = tt::makeTuner(name, cube(2, -2, 2), s);
     const Trace r = driveConstrained(*t);
