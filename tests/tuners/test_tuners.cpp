@@ -431,8 +431,10 @@ TEST(Constraints, PsoAndPopulationTunersReturnTheFeasibleOptimum) {
 }
 
 TEST(Constraints, ConstrainedNloptAlgorithms) {
-  for (const char* name : {"cobyla", "isres", "auglag", "auglag:cobyla"}) {
-    tt::Settings s{800, 2, {}};
+  // Budgets: the global ISRES and AUGLAG around Subplex need more evaluations than COBYLA.
+  for (const auto& [name, budget] : std::vector<std::pair<std::string, std::size_t>>{
+           {"cobyla", 800}, {"isres", 3000}, {"auglag", 3000}, {"auglag:cobyla", 800}}) {
+    tt::Settings s{budget, 2, {}};
     s.constrained = true;
     auto t = tt::makeTuner(name, cube(2, -2, 2), s);
     const Trace r = driveConstrained(*t);
