@@ -1,4 +1,5 @@
 #include "config/campaign_file.hpp"
+#include "config/uncertainty_file.hpp"
 
 #include <cmath>
 #include <complex>
@@ -277,10 +278,6 @@ Uncertainty uncertainty(const Node& n, const std::string& file,
     u.level = n["level"].number();
     if (!(u.level > 0 && u.level < 1)) n["level"].fail("expected a CVaR level in (0, 1)");
   }
-  if (n.has("file"))
-    n["file"].fail(
-        "uncertainty files are not read yet (the identification's format is not merged); give "
-        "parameters: or normal: instead");
   std::set<std::string> seen;
   if (n.has("parameters")) {
     const Node ps = n["parameters"];
@@ -346,6 +343,23 @@ Uncertainty uncertainty(const Node& n, const std::string& file,
       for (std::size_t j = 0; j < i; ++j)
         if (u.normal.covariance[i][j] != u.normal.covariance[j][i])
           cov.fail("expected a symmetric matrix");
+  }
+  if (n.has("file")) {
+    if (n.has("normal")) n["file"].fail("expected either file: or normal:, not both");
+    u.normal.file = existingFile(n["file"], file, "uncertainty");
+    const UncertaintyFile uf = loadUncertaintyFile(u.normal.file);
+    for (std::size_t i = 0; i < uf.parameters.size(); ++i) {
+      const std::string& name = uf.parameters[i];
+      if (!isSpeedMap(name)) checkModelParameter(n["file"], name, scenarios);
+      if (!seen.insert(name).second)
+        n["file"].fail("parameter '" + name + "' is sampled twice (in parameters: and the file)");
+      u.normal.names.push_back(name);
+      u.normal.mean.push_back(uf.nominal[i]);
+      std::vector<double> row;
+      for (Eigen::Index j = 0; j < uf.covariance.cols(); ++j)
+        row.push_back(uf.covariance(static_cast<Eigen::Index>(i), j));
+      u.normal.covariance.push_back(std::move(row));
+    }
   }
   if (u.parameters.empty() && u.normal.names.empty())
     n.fail("expected parameters: or normal: (what to sample)");

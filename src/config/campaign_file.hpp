@@ -21,7 +21,9 @@
 //   uncertainty (optional, robust tuning): {models: N, seed (campaign's), aggregate: mean |
 //     worst | cvar, level (cvar; 0.8: the mean of the worst 20 %), parameters: [{name,
 //     range: [lo, hi]} | {name, relative: r} (nominal·U(1 − r, 1 + r))], normal: {names,
-//     mean (nominal), covariance}, file: an uncertainty file (not read yet: refused),
+//     mean (nominal), covariance}, file: an uncertainty file (tras-uncertainty/1, e.g. identify's
+//     uncertainty.yaml: its parameters become the normal block, mean = its nominal, its
+//     covariance; exclusive with normal:),
 //     nominal_campaign: a campaign file tuned on the nominal models for the comparison};
 //     name delay_samples samples the transport delay (whole samples, uniform over the range)
 //   budget (evaluations; per plane in decoupled mode), seed, threads (0 = all cores)
@@ -123,9 +125,11 @@ struct UncertainParameter {
   bool relative = false;
   double lower = 0, upper = 0;  ///< absolute bounds, or 1 − r, 1 + r
 };
-/// Jointly normal parameters (mean: nominal unless given; covariance positive definite).
+/// Jointly normal parameters (mean: nominal unless given; covariance positive definite, or
+/// positive semi-definite when it comes from an uncertainty file).
 struct NormalParameters {
-  std::vector<std::string> names;
+  std::string file;  ///< the uncertainty file they came from (`uncertainty.file`; "" = inline)
+  std::vector<std::string> names;  ///< model keys, or rotor speed maps (file only)
   std::vector<double> mean;  ///< empty: each scenario model's nominal values
   std::vector<std::vector<double>> covariance;
 };

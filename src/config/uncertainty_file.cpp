@@ -207,6 +207,8 @@ std::string uncertaintyFileYaml(const UncertaintyFile& u) {
   return f.str();
 }
 
+bool isSpeedMap(const std::string& name) { return findMap(name) != nullptr; }
+
 AnyModel sampledModel(const AnyModel& nominal, const UncertaintyFile& u,
                       const std::vector<double>& values) {
   if (values.size() != u.parameters.size())

@@ -30,6 +30,9 @@ UncertaintyFile loadUncertaintyFile(const std::string& file);
 /// Same, from YAML text; `file` names it in messages and anchors the relative model path.
 UncertaintyFile loadUncertaintyString(const std::string& text, const std::string& file);
 
+/// True for a rotor speed-map parameter name (tail/main.speed_scale/offset), not a model key.
+bool isSpeedMap(const std::string& name);
+
 /// The YAML text of `u` (numbers with 17 significant digits: it loads back to the same values).
 std::string uncertaintyFileYaml(const UncertaintyFile& u);
 

@@ -1,12 +1,14 @@
 #include "engine/uncertainty.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
 
+#include "config/uncertainty_file.hpp"
 #include "util/error.hpp"
 
 namespace tras::engine {
@@ -55,10 +57,14 @@ Eigen::MatrixXd cholesky(const config::CampaignFile& c) {
   for (Eigen::Index i = 0; i < k; ++i)
     for (Eigen::Index j = 0; j < k; ++j) S(i, j) = cov[i][j];
   const Eigen::LLT<Eigen::MatrixXd> llt(S);
-  if (llt.info() != Eigen::Success)
+  if (llt.info() == Eigen::Success) return llt.matrixL();
+  if (c.uncertainty.normal.file.empty())
     throw InputError(c.file, "uncertainty.normal.covariance",
                      "expected a positive definite matrix");
-  return llt.matrixL();
+  // An uncertainty file's covariance may be only semi-definite (its reader checked that): a
+  // square-root factor from the symmetric eigendecomposition, V·sqrt(max(Λ, 0)).
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(S);
+  return es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
 }
 
 /// The values of draw m on one scenario's model.
@@ -116,11 +122,19 @@ std::vector<config::Scenario> sampledScenarios(const config::CampaignFile& c, st
   std::vector<config::Scenario> out;
   for (const auto& cs : c.scenarios) {
     config::Scenario s = cs.scenario;
+    config::UncertaintyFile maps;  // rotor speed maps (from an uncertainty file)
+    std::vector<double> map_values;
     for (const auto& [name, v] : valuesOn(c, cs.scenario, d, L)) {
       if (name == "delay_samples")
         s.closed.delay_samples = static_cast<int>(v);
+      else if (config::isSpeedMap(name))
+        maps.parameters.push_back(name), map_values.push_back(v);
       else
         config::setParameterValue(s.model.model, name, v);
+    }
+    if (!maps.parameters.empty()) {
+      maps.model_path = c.uncertainty.normal.file;
+      s.model.model = config::sampledModel(s.model.model, maps, map_values);
     }
     out.push_back(std::move(s));
   }

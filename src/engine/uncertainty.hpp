@@ -4,8 +4,9 @@
 // depend on thread count, batch order or resume; every candidate is scored on the same N models
 // (common random numbers). A model is applied to every campaign scenario: uniform parameters
 // (absolute range or nominal·[1 − r, 1 + r] of each scenario's own model), then the jointly
-// normal ones (mean + L·z, L the Cholesky factor of the covariance, z standard normal by
-// Box–Muller), and delay_samples (uniform over the whole numbers of its range).
+// normal ones (mean + L·z, L the Cholesky factor of the covariance — for an uncertainty file's
+// semi-definite covariance V·sqrt(Λ) — z standard normal by Box–Muller; rotor speed maps applied
+// by config::sampledModel), and delay_samples (uniform over the whole numbers of its range).
 #include <map>
 #include <string>
 #include <vector>

@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "config/campaign_file.hpp"
+#include "config/model_file.hpp"
+#include "config/uncertainty_file.hpp"
 #include "engine/campaign.hpp"
 #include "engine/uncertainty.hpp"
 #include "results/journal.hpp"
@@ -249,4 +251,50 @@ TEST(Robust, BadSectionsAreRefused) {
       "uncertainty.parameters[0].range", "whole");
   refused("uncertainty:\n  models: 0\n  parameters:\n    - {name: J_v, relative: 0.1}\n",
           "uncertainty.models", "number of models");
+}
+
+TEST(Robust, SamplesTheUncertaintyFileIdentificationWrites) {
+  // An identification's uncertainty.yaml (two model keys and a rotor speed map, a singular
+  // covariance: k_fv fully correlated with J_v) becomes the campaign's normal block.
+  const std::string model = kSrc + "/scenarios/models/inteco.yaml";
+  const auto nominal = config::loadModelFile(model);
+  config::UncertaintyFile u;
+  u.model = model;
+  u.method = "block-bootstrap";
+  u.parameters = {"J_v", "k_fv", "main.speed_offset"};
+  u.nominal = {config::parameterValue(nominal.model, "J_v"),
+               config::parameterValue(nominal.model, "k_fv"), 0.0};
+  const double sj = 0.1 * u.nominal[0], sk = 0.1 * u.nominal[1];
+  u.covariance.resize(3, 3);
+  u.covariance << sj * sj, sj * sk, 0, sj * sk, sk * sk, 0, 0, 0, 400.0;
+  std::ofstream(tmpDir() / "unc.yaml") << config::uncertaintyFileYaml(u);
+  const std::string extra = "uncertainty: {models: 200, file: unc.yaml}\n";
+  auto c = engine::loadCampaign(writeCampaign("f.yaml", campaignText(extra, kSearch, 12)));
+  ASSERT_EQ(c.uncertainty.normal.names, u.parameters);
+  const auto a = engine::drawModels(c);
+  ASSERT_EQ(a.size(), 200u);
+  double m0 = 0, v0 = 0, v2 = 0;
+  for (const auto& d : a) {
+    ASSERT_EQ(d.values.size(), 3u);
+    const double z0 = (d.values[0].second - u.nominal[0]) / sj;
+    const double z1 = (d.values[1].second - u.nominal[1]) / sk;
+    EXPECT_NEAR(z0, z1, 1e-9);  // the singular direction is kept exactly
+    m0 += z0, v0 += z0 * z0, v2 += d.values[2].second * d.values[2].second;
+  }
+  EXPECT_NEAR(m0 / 200, 0, 3 / std::sqrt(200.0));
+  EXPECT_NEAR(v0 / 200, 1, 0.25);
+  EXPECT_NEAR(v2 / 200, 400, 100);
+  // A sampled scenario carries the keys and the speed map; the same draw every time.
+  const auto s = engine::sampledScenarios(c, 5);
+  EXPECT_NEAR(config::parameterValue(s[0].model.model, "J_v"), a[5].values[0].second, 1e-15);
+  const auto yaml = [](const config::AnyModel& m) {
+    return config::modelFileYaml(std::get<model::IntecoModel<double>>(m).params(), "x");
+  };
+  EXPECT_NE(yaml(s[0].model.model), yaml(c.scenarios[0].scenario.model.model));
+  EXPECT_EQ(yaml(engine::sampledScenarios(c, 5)[0].model.model), yaml(s[0].model.model));
+  // file: and normal: together, or a file whose parameter the model lacks, are refused.
+  const std::string both =
+      "uncertainty: {models: 2, file: unc.yaml, normal: {names: [J_v], covariance: [[1]]}}\n";
+  EXPECT_THROW(engine::loadCampaign(writeCampaign("g.yaml", campaignText(both, kSearch, 12))),
+               InputError);
 }
