@@ -18,6 +18,7 @@
 #include "engine/run_record.hpp"
 #include "results/analysis_files.hpp"
 #include "results/manifest.hpp"
+#include "results/run_dir.hpp"
 #include "util/error.hpp"
 
 namespace tras::cli {
@@ -30,6 +31,7 @@ using control::PlaneDesign;
 struct Options {
   std::string file, out;
   bool json = false;
+  bool force = false;
 };
 
 void printMargins(const char* what, const control::Margins& m) {
@@ -41,6 +43,7 @@ int analyzeFile(const Options& o) {
   const config::DesignFile df = config::loadDesignFile(o.file);
   const fs::path dir =
       o.out.empty() ? fs::path("results") / ("analyze-" + df.name) : fs::path(o.out);
+  const auto lock = results::prepareRunDir(dir, o.force);
   const auto manifest = [&] {
     results::writeManifest(dir, results::newManifest(results::RunKind::Analyze, df.name,
                                                      {results::hashInput("design", o.file)}));
@@ -112,6 +115,7 @@ void addAnalyzeCommand(CLI::App& app, std::function<int()>& run) {
       ->required();
   c->add_option("--out", o.out, "output directory (default results/analyze-<design name>)");
   c->add_flag("--json", o.json, "print JSON instead of text");
+  c->add_flag("--force", o.force, "replace an earlier run in the output directory");
   c->callback([&run] { run = [] { return analyzeFile(o); }; });
 }
 

@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/format.hpp"
 #include "export/formats.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace tras::cli {
@@ -26,9 +27,7 @@ struct Options {
 };
 
 void writeText(const fs::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary);
-  if (!f) throw InputError(p.string(), "", "cannot write file");
-  f << text;
+  util::writeFileAtomic(p, text);
 }
 
 int runExport(const Options& o) {

@@ -8,6 +8,7 @@
 #include "cli/format.hpp"
 #include "identify/identify_config.hpp"
 #include "identify/run.hpp"
+#include "results/run_dir.hpp"
 
 namespace tras::cli {
 namespace {
@@ -18,6 +19,7 @@ struct IdentifyOptions {
   std::string out;
   bool quiet = false;
   bool no_report = false;
+  bool force = false;
   int threads = 0;
 };
 
@@ -27,6 +29,7 @@ int identify(const IdentifyOptions& o) {
   const fs::path dir =
       o.out.empty() ? fs::path("results") / ("identify-" + fs::path(o.config).stem().string())
                     : fs::path(o.out);
+  const auto lock = results::prepareRunDir(dir, o.force);
   std::ostringstream sink;
   std::ostream& log = o.quiet ? static_cast<std::ostream&>(sink) : std::cout;
   const std::string model = identify::runIdentify(c, dir.string(), log);
@@ -58,6 +61,8 @@ void addIdentifyCommand(CLI::App& app, std::function<int()>& run) {
   c->add_option("--out", o.out, "output directory (default results/identify-<config stem>)");
   c->add_option("--threads", o.threads, "Ceres threads (default: the config's, else 1)");
   c->add_flag("--quiet", o.quiet, "no progress output");
+  c->add_flag("--force", o.force,
+              "replace an earlier run in the output directory (else an existing run is refused)");
   c->add_flag("--no-report", o.no_report, "skip report.md/report.html and the figures");
   c->callback([&run] { run = [] { return identify(o); }; });
 }

@@ -15,6 +15,7 @@
 #include "engine/evaluate.hpp"
 #include "engine/run_record.hpp"
 #include "results/open_loop_run.hpp"
+#include "results/run_dir.hpp"
 #include "sim/open_loop.hpp"
 #include "util/error.hpp"
 
@@ -28,6 +29,7 @@ struct Options {
   std::string out;
   bool quiet = false;
   bool no_report = false;
+  bool force = false;
 };
 
 int simulateClosedLoop(const Options& o, const config::Scenario& s) {
@@ -43,6 +45,7 @@ int simulateClosedLoop(const Options& o, const config::Scenario& s) {
 
   const fs::path dir =
       o.out.empty() ? fs::path("results") / (s.name + "__" + cf.name) : fs::path(o.out);
+  const auto lock = results::prepareRunDir(dir, o.force);
   engine::writeClosedLoopRun(dir, s, cf, ev, wall);
   if (!o.quiet) {
     std::printf("scenario %s, controller %s (%s), %s model, %s, Ts = %g s, %g s, %.1f ms wall\n",
@@ -92,6 +95,7 @@ int simulate(const Options& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const fs::path dir = o.out.empty() ? fs::path("results") / s.name : fs::path(o.out);
+  const auto lock = results::prepareRunDir(dir, o.force);
   results::OpenLoopSummary sum;
   sum.scenario = s.name, sum.model = s.model.kind(), sum.model_file = s.model_file;
   sum.integrator = sim::methodName(s.integrator.method), sum.substeps = s.integrator.substeps;
@@ -139,6 +143,9 @@ void addSimulateCommand(CLI::App& app, std::function<int()>& run) {
                 "controller file (tras-controller/1) for closed-loop scenarios");
   c->add_option("--out", o.out, "output directory (default results/<scenario name>)");
   c->add_flag("--quiet,-q", o.quiet, "print nothing but errors");
+  c->add_flag("--force", o.force,
+              "replace an earlier run in the output directory (else an existing run is refused: "
+              "runs are never mixed)");
   c->add_flag("--no-report", o.no_report, "skip report.md/report.html and the figures");
   c->callback([&run] { run = [] { return simulate(o); }; });
 }

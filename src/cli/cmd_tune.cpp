@@ -178,6 +178,27 @@ void printSummary(const config::CampaignFile& c, const engine::CampaignResult& r
               fs::path(c.file).filename().string().c_str());
 }
 
+/// Quotes a shell word when it needs it (the printed command must run as printed).
+std::string shellWord(const std::string& w) {
+  if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789_-./=:,+@%") == std::string::npos)
+    return w;
+  std::string q = "'";
+  for (char ch : w) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+/// The command that continues an interrupted run: every option that locates it (--out, --run)
+/// and those that change what it does (--threads is left out: results do not depend on it).
+std::string resumeCommand(const Options& o, const std::string& run_dir) {
+  std::string cmd = "tras tune " + shellWord(o.campaign);
+  if (o.out != "results") cmd += " --out " + shellWord(o.out);
+  cmd += " --run " + shellWord(fs::path(run_dir).filename().string()) + " --resume";
+  if (o.no_assess) cmd += " --no-assess";
+  if (o.no_report) cmd += " --no-report";
+  return cmd;
+}
+
 int tune(const Options& o) {
   requirePlainName(o.run_id, "--run", /*allow_empty=*/true);
   const config::CampaignFile c = engine::loadCampaign(o.campaign);
@@ -203,9 +224,7 @@ int tune(const Options& o) {
     prog.finish();
   }
   if (!res.completed) {
-    const std::string id = fs::path(res.run_dir).filename().string();
-    std::fprintf(stderr, "interrupted; resume with: tras tune %s --run %s --resume\n",
-                 o.campaign.c_str(), id.c_str());
+    std::fprintf(stderr, "interrupted; resume with: %s\n", resumeCommand(o, res.run_dir).c_str());
     return 130;
   }
   if (!o.quiet) printSummary(c, res, prog);
@@ -233,9 +252,7 @@ int tune(const Options& o) {
     if (show) std::fputs("\r\033[K", stderr);
   }
   if (ar.interrupted) {
-    const std::string id = fs::path(res.run_dir).filename().string();
-    std::fprintf(stderr, "interrupted; resume with: tras tune %s --run %s --resume\n",
-                 o.campaign.c_str(), id.c_str());
+    std::fprintf(stderr, "interrupted; resume with: %s\n", resumeCommand(o, res.run_dir).c_str());
     return 130;
   }
   if (!o.quiet) {

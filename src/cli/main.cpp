@@ -1,5 +1,6 @@
 // tras: the TRAS tuning workbench command line. Exit codes: 0 success, 2 bad input
-// (a malformed file, option or an infeasible request), 1 internal error.
+// (a malformed file, option or an infeasible request), 3 an output could not be written (disk
+// full, no permission), 1 internal error.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -12,7 +13,7 @@ int main(int argc, char** argv) {
       "tune (PSO/NLopt campaigns, the default one reproduces the paper), compare tuners,\n"
       "simulate, analyze designs, identify models from rig data, export and verify gain files,\n"
       "report runs; see README.md for the workflow.\n"
-      "Exit codes: 0 success, 2 bad input, 1 internal error."};
+      "Exit codes: 0 success, 2 bad input, 3 an output could not be written, 1 internal error."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "tras-workbench 0.1.0");
   std::function<int()> run;
@@ -39,6 +40,9 @@ int main(int argc, char** argv) {
   } catch (const tras::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const tras::WriteError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return 1;

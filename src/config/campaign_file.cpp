@@ -278,11 +278,28 @@ CampaignFile loadCampaignFile(const std::string& file) {
     for (const auto& kv : o.raw()) {
       const std::string k = kv.first.as<std::string>();
       c.tuner.options[k] = o[k].number();
+      // One batch of candidates is scored at once (~2 kB per candidate and scenario, all kept
+      // until the tuner has seen them): a batch beyond 1e5 is refused before it is allocated.
+      for (const char* big : {"swarm", "population", "batch"}) {
+        const std::string b(big);
+        const bool named = k == b || (k.size() > b.size() && k.compare(k.size() - b.size() - 1,
+                                                                       b.size() + 1, "." + b) == 0);
+        if (named && c.tuner.options[k] > 100000)
+          o[k].fail("expected at most 100000 candidates per batch; " + o[k].raw().Scalar() +
+                    " would need about " +
+                    std::to_string(static_cast<long long>(c.tuner.options[k] * 2e3 / 1e9)) +
+                    " GB per scenario");
+      }
     }
   }
 
   const int budget = root["budget"].integer();
   if (budget <= 0) root["budget"].fail("expected a positive number of evaluations");
+  // Each evaluation is a journal line of ~1 kB per scenario and is kept for the report.
+  if (budget > 10000000)
+    root["budget"].fail("expected at most 1e7 evaluations (" + std::to_string(budget) +
+                        " would write about " + std::to_string(budget / 1000000) +
+                        " GB of journal per scenario)");
   c.budget = static_cast<std::size_t>(budget);
   if (root.has("seed")) {
     const int s = root["seed"].integer();
@@ -292,6 +309,10 @@ CampaignFile loadCampaignFile(const std::string& file) {
   if (root.has("threads")) {
     c.threads = root["threads"].integer();
     if (c.threads < 0) root["threads"].fail("expected a non-negative thread count (0: all cores)");
+    // Every worker holds its own closed-loop buffers; more threads than this is a typo.
+    if (c.threads > 1024)
+      root["threads"].fail("expected at most 1024 threads (0: all cores), got " +
+                           std::to_string(c.threads));
   }
   if (root.has("assess")) c.assess = assessment(root["assess"], file);
   return c;

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "config/node.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace tras::config {
@@ -181,10 +182,7 @@ std::string emit(const YAML::Node& n, const std::string& comment) {
 }
 
 void writeText(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw InputError(path, "", "cannot write the file");
+  util::writeFileAtomic(path, text);
 }
 
 }  // namespace
@@ -213,9 +211,13 @@ std::string controllerFileYaml(const ControllerFile& c, const std::string& desig
 void writeControllerFile(const ControllerFile& c, const std::string& path,
                          const std::string& design_name) {
   if (c.kind == ControllerFile::Kind::Dilqrc) {
-    const std::string dpath = (std::filesystem::path(path).parent_path() / design_name).string();
-    writeText(dpath, designFileYaml(c.dilqrc.design,
-                                    "Design written by tras (from " + c.dilqrc.design_file + ")"));
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    const std::string dpath = (dir / design_name).string();
+    // Model paths relative to the written file's folder: the folder stays valid when moved
+    // together with the files it names.
+    const std::string from = std::filesystem::path(c.dilqrc.design_file).filename().string();
+    writeText(dpath, designFileYaml(c.dilqrc.design, "Design written by tras (from " + from + ")",
+                                    dir.empty() ? std::filesystem::path(".") : dir));
   }
   writeText(path, controllerFileYaml(c, design_name, "Controller written by tras"));
 }

@@ -2,6 +2,7 @@
 #include "config/design_file.hpp"
 
 #include <yaml-cpp/yaml.h>
+#include <algorithm>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -62,7 +63,13 @@ MatrixXd weight(const Node& n, Eigen::Index size, bool definite) {
   if ((W - W.transpose()).norm() > 1e-12 * (1.0 + W.norm())) n.fail("expected a symmetric matrix");
   const double lo = Eigen::SelfAdjointEigenSolver<MatrixXd>(W).eigenvalues().minCoeff();
   const double tol = 1e-12 * (1.0 + W.norm());
-  if (definite && !(lo > tol)) n.fail("expected a positive definite weight");
+  // Definite (R): relative to the weight's own size, with the absolute floor 1e-16 the Riccati
+  // solvers are checked to (R = 1e-12, a cheap-control design, is accepted).
+  const double floor_definite = std::max(1e-16, 1e-12 * W.norm());
+  if (definite && !(lo > floor_definite))
+    n.fail(
+        "expected a positive definite weight (smallest eigenvalue above 1e-16 and 1e-12 of "
+        "its norm)");
   if (!definite && lo < -tol) n.fail("expected a positive semidefinite weight");
   return W;
 }
@@ -336,9 +343,14 @@ YAML::Node observerNode(const control::ObserverSpec& o) {
   return n;
 }
 
-YAML::Node modelPlantNode(const PlantSource& s, const char* speed_key) {
+YAML::Node modelPlantNode(const PlantSource& s, const char* speed_key,
+                          const std::filesystem::path& base) {
   YAML::Node n;
-  n["model"] = std::filesystem::absolute(s.model_file).lexically_normal().string();
+  const std::filesystem::path abs = std::filesystem::absolute(s.model_file).lexically_normal();
+  n["model"] = base.empty()
+                   ? abs.string()
+                   : abs.lexically_relative(std::filesystem::absolute(base).lexically_normal())
+                         .generic_string();
   YAML::Node t(YAML::NodeType::Sequence);
   t.push_back(s.trim[0]);
   t.push_back(s.trim[1]);
@@ -347,7 +359,7 @@ YAML::Node modelPlantNode(const PlantSource& s, const char* speed_key) {
   return n;
 }
 
-YAML::Node planeNode(const PlaneDesignEntry& e) {
+YAML::Node planeNode(const PlaneDesignEntry& e, const std::filesystem::path& base) {
   YAML::Node n;
   const control::PlaneDesignSpec& d = e.spec;
   switch (e.plant.kind) {
@@ -355,7 +367,7 @@ YAML::Node planeNode(const PlaneDesignEntry& e) {
       n["plant"]["printed"] = e.plant.printed;
       break;
     case PlantSource::Kind::Model:
-      n["plant"] = modelPlantNode(e.plant, "speed_output");
+      n["plant"] = modelPlantNode(e.plant, "speed_output", base);
       break;
     case PlantSource::Kind::Explicit:
       n["plant"]["A"] = matrixNode(d.A);
@@ -374,10 +386,10 @@ YAML::Node planeNode(const PlaneDesignEntry& e) {
   return n;
 }
 
-YAML::Node coupledNode(const CoupledDesignEntry& e) {
+YAML::Node coupledNode(const CoupledDesignEntry& e, const std::filesystem::path& base) {
   YAML::Node n;
   const control::CoupledDesignSpec& d = e.spec;
-  n["plant"] = modelPlantNode(e.plant, "speed_outputs");
+  n["plant"] = modelPlantNode(e.plant, "speed_outputs", base);
   n["Q"] = weightNode(d.Q);
   n["R"] = weightNode(d.R);
   YAML::Node in;
@@ -396,13 +408,14 @@ YAML::Node coupledNode(const CoupledDesignEntry& e) {
 
 }  // namespace
 
-std::string designFileYaml(const DesignFile& d, const std::string& comment) {
+std::string designFileYaml(const DesignFile& d, const std::string& comment,
+                           const std::filesystem::path& relative_to) {
   YAML::Node root;
   root["format"] = "tras-design/1";
   root["name"] = d.name;
   if (!d.description.empty()) root["description"] = d.description;
-  for (const PlaneDesignEntry& e : d.planes) root[e.key] = planeNode(e);
-  if (d.coupled) root["coupled"] = coupledNode(*d.coupled);
+  for (const PlaneDesignEntry& e : d.planes) root[e.key] = planeNode(e, relative_to);
+  if (d.coupled) root["coupled"] = coupledNode(*d.coupled, relative_to);
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << root;

@@ -10,6 +10,7 @@
 // linearised here; engine::resolveDesign does that numerics and fills A, B, C, D and the
 // operating point. Printed and explicit plants are complete after loading.
 #include <array>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -75,7 +76,10 @@ DesignFile loadDesignFile(const std::string& file);
 DesignFile loadDesignString(const std::string& text, const std::string& file);
 
 /// The design file's YAML (tras-design/1) for `d`, headed by `comment`: plants as their sources
-/// (model paths absolute), weights and observers from the values; loads back to the same values.
-std::string designFileYaml(const DesignFile& d, const std::string& comment);
+/// (model paths absolute, or relative to the folder `relative_to` when given: the folder the file
+/// is written to, so a run folder moves with its repository), weights and observers from the
+/// values; loads back to the same values.
+std::string designFileYaml(const DesignFile& d, const std::string& comment,
+                           const std::filesystem::path& relative_to = {});
 
 }  // namespace tras::config

@@ -75,6 +75,41 @@ std::vector<ParamInfo> infos(const std::vector<Binding<P>>& b) {
   return v;
 }
 
+/// Plausible magnitudes of a lab helicopter's parameters (both models): |v| <= hi, and |v| >= lo
+/// unless v = 0 where a term may be off (lo_zero). Roughly four decades around the INTECO rig's
+/// values, so a typo in an exponent (J_v = 1e308, 1e-300) or a unit slip by 10^6 is refused while
+/// any identified or hand-tuned model of a real rig loads.
+struct Plausible {
+  const char* key;
+  double lo, hi;
+  bool zero_ok;
+};
+constexpr Plausible kPlausible[] = {
+    {"inv_I_h", 1.0, 1e7, false},  {"inv_I_v", 1.0, 1e7, false}, {"l_t", 1e-3, 10, false},
+    {"l_m", 1e-3, 10, false},      {"D_h", 1e-6, 100, true},     {"E_h", 1e-6, 100, false},
+    {"J_v", 1e-6, 100, false},     {"J_h", 1e-6, 100, false},    {"k_fh", 1e-9, 100, true},
+    {"k_fv", 1e-9, 100, true},     {"k_h", 1e-9, 100, true},     {"k_v", 1e-9, 100, true},
+    {"g_c", 1e-9, 1e3, true},      {"g_s", 1e-9, 1e3, true},     {"k_c", 1e-9, 100, true},
+    {"k_hv", 1e-9, 100, true},     {"c_vh", 1e-9, 100, true},    {"a_h", 1e-12, 1, true},
+    {"a_v", 1e-12, 1, true},       {"a1", 1e-12, 1, true},       {"a2", 1e-12, 1, true},
+    {"k_spring", 1e-9, 1e3, true}, {"A1", 1e-9, 1e3, true},      {"B1", 1e-9, 1e3, true},
+    {"C1", 1e-9, 1e3, true},       {"g", 0.1, 100, true},        {"I_h", 1e-9, 1, false},
+    {"I_v", 1e-9, 1, false},
+};
+
+void checkPlausible(const Node& params, const char* key, double v) {
+  for (const Plausible& r : kPlausible) {
+    if (std::string(key) != r.key) continue;
+    const double a = std::abs(v);
+    if ((v == 0 && r.zero_ok) || (a >= r.lo && a <= r.hi)) return;
+    std::ostringstream s;
+    s << "implausible value " << v << " (expected |value| in [" << r.lo << ", " << r.hi << "]"
+      << (r.zero_ok ? " or 0" : "") << " for a lab rig; a typo in the exponent or the unit?)";
+    const Node n = params[key];
+    n["value"].fail(s.str());
+  }
+}
+
 template <class P>
 void readParameters(const Node& params, const std::vector<Binding<P>>& bindings, P& p) {
   std::vector<const char*> keys;
@@ -97,6 +132,7 @@ void readParameters(const Node& params, const std::vector<Binding<P>>& bindings,
   for (const auto& b : bindings) {
     if (b.info.optional && !params.has(b.info.key)) continue;  // the model's default
     p.*(b.member) = params[b.info.key].quantity(b.info.unit);
+    checkPlausible(params, b.info.key, p.*(b.member));
   }
 }
 

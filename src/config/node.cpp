@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 #include "util/error.hpp"
 #include "util/file.hpp"
@@ -18,10 +19,56 @@ Node Node::loadFile(const std::string& file) {
   return loadString(util::readFile(file, "cannot open file"), file);
 }
 
+namespace {
+
+int lineOf(const YAML::Node& n) {
+  return n.Mark().line + 1;
+}
+
+/// Every mapping key must be a plain scalar, and appear once: yaml-cpp keeps both entries of a
+/// repeated key and `node[key]` silently returns one of them. `budget` bounds the walk (aliases
+/// can make a small file a huge tree).
+void checkKeys(const YAML::Node& n, const std::string& file, const std::string& path,
+               std::size_t& budget) {
+  if (budget == 0)
+    throw InputError(file, path.empty() ? "<top level>" : path,
+                     "more than 1000000 YAML nodes (aliases expanding?)");
+  --budget;
+  if (n.IsSequence()) {
+    std::size_t i = 0;
+    for (const auto& item : n)
+      checkKeys(item, file, path + "[" + std::to_string(i++) + "]", budget);
+    return;
+  }
+  if (!n.IsMap()) return;
+  std::unordered_map<std::string, int> seen;
+  for (const auto& kv : n) {
+    if (!kv.first.IsScalar()) {
+      YAML::Emitter e;
+      e << YAML::Flow << kv.first;
+      throw InputError(file, path.empty() ? "<top level>" : path,
+                       std::string("expected a plain key name, got the complex key '") + e.c_str() +
+                           "' (line " + std::to_string(lineOf(kv.first)) + ")");
+    }
+    const std::string k = kv.first.Scalar();
+    const std::string p = path.empty() ? k : path + "." + k;
+    const auto [it, fresh] = seen.emplace(k, lineOf(kv.first));
+    if (!fresh)
+      throw InputError(file, p,
+                       "duplicate key (" + file + ":" + std::to_string(it->second) + " and " +
+                           file + ":" + std::to_string(lineOf(kv.first)) + "); give it once");
+    checkKeys(kv.second, file, p, budget);
+  }
+}
+
+}  // namespace
+
 Node Node::loadString(const std::string& text, const std::string& file) {
   try {
     YAML::Node n = YAML::Load(text);
     if (!n.IsMap()) throw InputError(file, "", "expected a YAML mapping at the top level");
+    std::size_t budget = 1000000;
+    checkKeys(n, file, "", budget);
     return Node(n, file, "");
   } catch (const YAML::Exception& e) {
     throw InputError(file, "",

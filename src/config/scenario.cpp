@@ -1,6 +1,7 @@
 #include "config/scenario.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "config/csv.hpp"
@@ -137,6 +138,9 @@ void parseClosedLoop(const Node& root, Scenario& s) {
     if (sim::maxFrequency(sig) >= nyquist)
       ref[k].fail("expected frequencies below the Nyquist frequency " + std::to_string(nyquist) +
                   " Hz");
+    if (!std::isfinite(sim::maxAbsOver(sig, s.duration)))
+      ref[k].fail("the reference overflows to infinity within the run (duration " +
+                  std::to_string(s.duration) + " s): expected finite values");
   }
   if (root.has("disturbances")) {
     const Node ds = root["disturbances"];
@@ -273,7 +277,16 @@ Scenario loadScenario(const std::string& file) {
   if (std::abs(ratio - std::round(ratio)) > 1e-9 * std::max(1.0, ratio))
     root["duration"].fail("expected a whole number of sample times Ts = " + std::to_string(s.Ts) +
                           " s");
-  if (ratio > 1e8) root["duration"].fail("expected at most 1e8 samples");
+  // Every sample of a run is kept (traces, metrics): ~300 bytes each in a closed loop, per
+  // evaluating thread. 1e7 samples (28 h at 10 ms) need ~3 GB; more is refused up front.
+  if (ratio > 1e7) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "duration/Ts = %.4g samples would need about %.3g GB of traces per run; "
+                  "expected at most 1e7 samples (shorten the run or raise Ts)",
+                  ratio, ratio * 300 / 1e9);
+    root["duration"].fail(buf);
+  }
 
   if (root.has("initial_state")) {
     const Node i = root["initial_state"];

@@ -1,6 +1,7 @@
 // Coupled (6-state, 2-input) DILQRC design and its MIMO closed loops.
 #include "control/coupled.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -40,7 +41,7 @@ void checkSpec(const CoupledDesignSpec& s) {
   check(symmetric(s.Q), "Q must be symmetric");
   check(minEig(s.Q) >= -1e-12 * (1.0 + s.Q.norm()), "Q must be positive semidefinite");
   check(s.R.rows() == 2 && s.R.cols() == 2 && s.R.allFinite(), "R must be finite 2 x 2");
-  check(symmetric(s.R) && minEig(s.R) > 1e-12 * (1.0 + s.R.norm()),
+  check(symmetric(s.R) && minEig(s.R) > std::max(1e-16, 1e-12 * s.R.norm()),
         "R must be symmetric positive definite");
   if (s.integral == IntegralWeight::Paper)
     check(n >= 4, "the paper integral convention needs Q(0,0) and Q(3,3) (n >= 4)");

@@ -17,6 +17,7 @@
 #include "results/manifest.hpp"
 #include "results/names.hpp"
 #include "results/tables.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/names.hpp"
 
@@ -129,9 +130,7 @@ std::optional<std::vector<Entry>> baselineEntries(const config::Assessment& a,
 }
 
 void writeText(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) throw InputError(p.string(), "", "cannot write the file");
+  util::writeFileAtomic(p, text);
 }
 
 /// Table 3 (the tuned weights) and section 7 (the design analysis, written to analysis/).

@@ -4,6 +4,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "results/journal.hpp"
 #include "results/names.hpp"
 #include "results/tuning_files.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/file.hpp"
 #include "util/names.hpp"
@@ -66,9 +68,7 @@ json evalLine(const config::CampaignFile& c, std::size_t index, const TuningProb
 }
 
 void writeText(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) throw InputError(p.string(), "", "cannot write the file");
+  util::writeFileAtomic(p, text);
 }
 
 struct HistoryRow {
@@ -156,9 +156,9 @@ class RunJournal {
  public:
   RunJournal(const fs::path& path, const json& header, bool resume) : path_(path) {
     if (!resume) {
-      writer_ = std::make_unique<results::JournalWriter>(path_.string(), true);
-      writer_->write(header);
-      writer_->flush();
+      // The header appears whole or not at all (a kill here leaves no torn journal).
+      util::writeFileAtomic(path_, header.dump() + "\n");
+      writer_ = std::make_unique<results::JournalWriter>(path_.string(), false);
       return;
     }
     if (!fs::exists(path_)) throw InputError(path_.string(), "", "no journal to resume");
@@ -192,7 +192,9 @@ class RunJournal {
         throw InputError(path_.string(), "line " + std::to_string(cursor_ + k + 2),
                          "the journal's candidate differs from the tuner's (journal "
                          "written by different code?)");
-      costs[k] = e.at("cost").get<double>();
+      // readJournal checked the fields; a null cost was non-finite when written.
+      costs[k] =
+          e["cost"].is_null() ? std::numeric_limits<double>::infinity() : e["cost"].get<double>();
     }
     cursor_ += n;
     return costs;
@@ -227,20 +229,43 @@ json journalHeader(const config::CampaignFile& c, const std::string& hash) {
                               static_cast<std::size_t>(c.budget)});
 }
 
-/// The run directory (created for a fresh run, with the campaign file's copy).
-fs::path openRunDir(const config::CampaignFile& c, const RunOptions& o) {
+/// The run directory, locked (created for a fresh run, with the campaign file's copy). The lock
+/// is taken before the journal is looked at, so of two runs started with one id at the same
+/// moment exactly one runs, and a resume never appends beside another process.
+std::pair<fs::path, std::shared_ptr<const util::DirLock>> openRunDir(const config::CampaignFile& c,
+                                                                     const RunOptions& o) {
   if (o.resume && o.run_id.empty())
     throw InputError(c.file, "", "resume needs the run id of the run to continue");
-  const fs::path dir =
-      fs::path(o.results_root) / c.name / (o.run_id.empty() ? util::timestamp() : o.run_id);
-  if (!o.resume) {
-    if (fs::exists(dir / results::file::kJournal))
-      throw InputError((dir / results::file::kJournal).string(), "",
-                       "a run with this id exists; resume it or choose another run id");
+  const fs::path root(o.results_root);
+  std::error_code ec;
+  if (fs::exists(root, ec) && !fs::is_directory(root, ec))
+    throw InputError(root.string(), "--out", "exists and is not a folder (the results root)");
+  const fs::path dir = root / c.name / (o.run_id.empty() ? util::timestamp() : o.run_id);
+  const fs::path journal = dir / results::file::kJournal;
+  if (o.resume) {
+    if (!fs::is_directory(dir, ec))
+      throw InputError(dir.string(), "--run", "no such run to resume");
+  } else {
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+      throw InputError(dir.string(), "--run", "exists and is not a folder");
     fs::create_directories(dir);
+  }
+  auto lock = std::make_shared<const util::DirLock>(dir);
+  if (o.resume) {
+    if (!fs::exists(journal, ec))
+      throw InputError(journal.string(), "",
+                       "no journal to resume: the run was stopped before its first evaluation "
+                       "was recorded (nothing to continue); start it afresh with the same --run "
+                       "and without --resume");
+  } else {
+    if (fs::exists(journal, ec))
+      throw InputError(journal.string(), "",
+                       "a run with this id exists; resume it or choose another run id");
+    // A folder left by a run killed before its journal existed holds only the campaign copy
+    // (and the lock): it is reused.
     writeText(dir / fs::path(c.file).filename(), c.text);
   }
-  return dir;
+  return {dir, std::move(lock)};
 }
 
 /// best_controller.yaml (+ best_design.yaml), best.json and best/<scenario>/ of a finished run.
@@ -303,13 +328,15 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
   const auto t_start = std::chrono::steady_clock::now();
   const int threads = o.threads >= 0 ? o.threads : c.threads;
   const auto ctx = std::make_shared<const CampaignContext>(prepareContext(c));  // refuses first
-  const fs::path dir = openRunDir(c, o);
+  const auto opened = openRunDir(c, o);
+  const fs::path dir = opened.first;
   const std::string hash = inputsHash(c);
   RunJournal journal(dir / results::file::kJournal, journalHeader(c, hash), o.resume);
   if (!o.resume) writeTuneManifest(dir, c);
 
   CampaignResult res;
   res.run_dir = dir.string();
+  res.lock = opened.second;
   std::vector<HistoryRow> history;
   std::size_t index = 0;
   ControllerSpec current = controllerSpec(c.base);

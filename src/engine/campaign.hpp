@@ -23,11 +23,13 @@
 // the journal is cut after the last complete batch and the run continues. The result, and the
 // journal's evaluation lines, equal an uninterrupted run's.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "config/campaign_file.hpp"
 #include "engine/campaign_candidate.hpp"
+#include "util/dir_lock.hpp"
 
 namespace tras::engine {
 
@@ -72,6 +74,9 @@ struct PhaseResult {
 
 struct CampaignResult {
   std::string run_dir;
+  /// The run directory's lock (util::DirLock), held while this result (or a copy) lives: keep
+  /// it through the assessment, which writes into the same directory.
+  std::shared_ptr<const util::DirLock> lock;
   bool completed = false;
   std::vector<PhaseResult> phases;
   config::ControllerFile tuned;  ///< base with every phase's best applied

@@ -14,6 +14,7 @@
 #include "engine/run_record.hpp"
 #include "results/names.hpp"
 #include "results/tuning_files.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/names.hpp"
 
@@ -146,7 +147,7 @@ ComparisonResult compareTuners(const config::CampaignFile& c, const ComparisonOp
   for (const auto& r : res.rows)
     csv.push_back({r.tuner, r.phase, r.evaluations, r.median, r.min, r.max, r.seeds});
   results::writeCompareTable(dir / results::file::kCompareCsv, csv);
-  std::ofstream(dir / results::file::kCompareMd) << md;
+  util::writeFileAtomic(dir / results::file::kCompareMd, md);
   writeCompareManifest(dir, c);
   res.markdown = md;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -10,6 +10,7 @@
 
 #include "config/mat_v5.hpp"
 #include "export/format_detail.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace tras::exporter {
@@ -18,8 +19,14 @@ void writeMat(const GainSet& s, const std::string& path) {
   const std::string cs = detail::checksumOf(s);
   std::string header = "MATLAB 5.0 MAT-file, TRAS gains " + s.gains.name + ", checksum " + cs;
   header.resize(std::min<std::size_t>(header.size(), 116));
-  mat_t* m = Mat_CreateVer(path.c_str(), header.c_str(), MAT_FT_MAT5);
-  if (!m) throw InputError(path, "", "cannot create the .mat file");
+  // matio writes the temporary; its fwrite results are not all checked, so the file is read
+  // back with the bounded reader before it replaces `path` (a short write cannot pass).
+  util::AtomicFile out(path);
+  out.release();
+  const std::string temp = out.tempPath().string();
+  mat_t* m = Mat_CreateVer(temp.c_str(), header.c_str(), MAT_FT_MAT5);
+  if (!m) throw WriteError(path, "matio cannot create the file");
+  std::size_t written = 0;
   for (const Variable& v : variables(s.gains, cs)) {
     matvar_t* var = nullptr;
     std::vector<double> colmajor;
@@ -40,10 +47,18 @@ void writeMat(const GainSet& s, const std::string& path) {
     if (var) Mat_VarFree(var);
     if (rc != 0) {
       Mat_Close(m);
-      throw InputError(path, v.name, "cannot write the variable to the .mat file");
+      throw WriteError(path, "matio cannot write the variable " + v.name);
     }
+    ++written;
   }
-  Mat_Close(m);
+  if (Mat_Close(m) != 0) throw WriteError(path, "closing the file failed");
+  try {
+    if (detail::readMat(temp).size() != written)
+      throw WriteError(path, "the written file does not read back all variables");
+  } catch (const InputError& e) {
+    throw WriteError(path, std::string("the written file does not read back: ") + e.expected());
+  }
+  out.commit();
 }
 
 namespace {

@@ -14,6 +14,7 @@
 #include "results/identification.hpp"
 #include "results/manifest.hpp"
 #include "results/names.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/format.hpp"
 
@@ -33,8 +34,7 @@ const auto& kOutNames = results::kOutputNames;
 
 void writeFitCsv(const std::string& path, const Series& d, const std::array<double, 4>& w,
                  const std::vector<std::array<double, 4>>& y) {
-  std::ofstream f(path);
-  if (!f) throw InputError(path, "", "cannot write file");
+  std::ostringstream f;
   f << results::kFitTime;
   for (int j = 0; j < 4; ++j)
     if (w[j] > 0)
@@ -50,6 +50,7 @@ void writeFitCsv(const std::string& path, const Series& d, const std::array<doub
     }
     f << "\n";
   }
+  util::writeFileAtomic(path, f.view());
 }
 
 /// One line per time vector that aligning the signals cut (MAT logs with per-structure time).
@@ -95,7 +96,7 @@ void staticFits(const IdentifyConfig& c, const fs::path& dir, const CopyIn& copy
     throw InputError(c.static_paper, "model", "expected the paper's model file (model: paper)");
   const auto& pp = std::get<model::PaperModel<double>>(paper.model).params();
   copyIn(c.static_paper);
-  std::ofstream sc(dir / results::file::kStaticFit);
+  std::ostringstream sc;
   sc << results::csvHeader(results::kStaticFitColumns);
   rec.has_static = true;
   rec.static_degree = c.static_opt.degree;
@@ -144,6 +145,7 @@ void staticFits(const IdentifyConfig& c, const fs::path& dir, const CopyIn& copy
                                                             w.front(), w.back());
     }
   }
+  util::writeFileAtomic(dir / results::file::kStaticFit, sc.view());
   if (c.static_in_model) params.tail = fitted[0], params.main = fitted[1];
   rec.static_s = std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -185,16 +187,17 @@ Data readData(const IdentifyConfig& c, const CopyIn& copyIn, std::vector<std::st
 void writeReplay(const IdentifyConfig& c, const fs::path& dir, const Data& data, int delay,
                  const model::IntecoParams<double>& params) {
   const Series& rep = data.have_val ? data.val : data.est;
-  std::ofstream f(dir / results::file::kReplayInputs);
+  std::ostringstream f;
   f << results::csvHeader(results::kReplayColumns);
   for (std::size_t k = 0; k < rep.size(); ++k) {
     const auto u = inputAt(rep, static_cast<long>(k), delay);
     f << g(k * rep.Ts, 12) << "," << g17(u[0]) << "," << g17(u[1]) << "\n";
   }
+  util::writeFileAtomic(dir / results::file::kReplayInputs, f.view());
   const auto x0 = stateFromData(params, rep, 0);
   const double ca = std::cos(x0[3]);
   const char* which = data.have_val ? "validation" : "estimation";
-  std::ofstream s(dir / results::file::kReplay);
+  std::ostringstream s;
   s << "# Replays the " << which
     << " input (delayed by the identified transport delay) through the identified model:\n"
     << "# tras simulate replay.yaml  (traces match fit_" << which
@@ -208,6 +211,7 @@ void writeReplay(const IdentifyConfig& c, const fs::path& dir, const Data& data,
     << ", w_v: " << g17(x0[5]) << "}\ninput:\n"
     << "  u_h: {type: csv, file: replay_inputs.csv, time: t, column: u_h}\n"
     << "  u_v: {type: csv, file: replay_inputs.csv, time: t, column: u_v}\n";
+  util::writeFileAtomic(dir / results::file::kReplay, s.view());
 }
 
 /// The record of a dynamic fit (estimates, delay search, costs).
@@ -297,8 +301,7 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
   fs::create_directories(dir / results::file::kInputs);
   std::vector<results::InputFile> inputs;
   const CopyIn copyIn = [&](const std::string& file) {
-    fs::copy_file(file, dir / results::file::kInputs / fs::path(file).filename(),
-                  fs::copy_options::overwrite_existing);
+    util::copyFileAtomic(file, dir / results::file::kInputs / fs::path(file).filename());
     inputs.push_back(results::hashInput("identification input", file));
     inputs.back().copy =
         (fs::path(results::file::kInputs) / fs::path(file).filename()).generic_string();
@@ -317,11 +320,8 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
   if (c.dynamic) dynamicFit(c, dir, copyIn, rec, params, warnings, log);
   rec.warnings = warnings;
   const std::string model_path = (dir / results::file::kModel).string();
-  {
-    std::ofstream f(model_path);
-    if (!f) throw InputError(model_path, "", "cannot write file");
-    f << config::modelFileYaml(params, "identified by tras identify from " + c.file);
-  }
+  util::writeFileAtomic(
+      model_path, config::modelFileYaml(params, "identified by tras identify from " + c.file));
   // The written file must load with the project's loader (round trip).
   config::loadModelFile(model_path);
   rec.model_file = model_path;

@@ -8,6 +8,7 @@
 
 #include "report/context.hpp"
 #include "results/names.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/time.hpp"
 
@@ -118,9 +119,7 @@ void appendix(Ctx& c) {
 }
 
 void writeText(const std::string& file, const std::string& text) {
-  std::ofstream f(file);
-  if (!f) throw InputError(file, "", "cannot write the report");
-  f << text;
+  util::writeFileAtomic(file, text);
 }
 
 }  // namespace

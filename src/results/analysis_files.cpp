@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "results/json_util.hpp"
 #include "results/names.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace tras::results {
@@ -63,13 +65,13 @@ void writeFrequencyResponse(const fs::path& path, const control::PlaneDesign& d)
   const auto l = control::bode(d.loop.A, d.loop.B, d.loop.C, d.loop.D, w);
   const auto& c = d.closed_loop;
   const auto t = control::bode(c.A, c.B, c.C, c.D, w);
-  std::ofstream f(path);
-  if (!f) throw InputError(path.string(), "", "cannot write the frequency response");
+  std::ostringstream f;
   f << csvHeader(kFreqRespColumns);
   f.precision(10);
   for (int i = 0; i < n; ++i)
     f << w[i] << "," << l.mag_db[i] << "," << l.phase_deg[i] << "," << t.mag_db[i] << ","
       << t.phase_deg[i] << "\n";
+  util::writeFileAtomic(path, f.view());
 }
 
 namespace {

@@ -2,9 +2,11 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include "results/json_util.hpp"
 #include "results/names.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace tras::results {
@@ -48,8 +50,7 @@ metrics::PlaneMetrics planeFrom(const json& j, const std::string& file, const ch
 }
 
 void writeMetricsCsv(const fs::path& file, const ClosedLoopRecord& r) {
-  std::ofstream f(file);
-  if (!f) throw InputError(file.string(), "", "cannot write file");
+  std::ostringstream f;
   f << csvHeader(kMetricsCsvColumns);
   for (int p = 0; p < 2; ++p) {
     const auto& m = p == 0 ? r.horizontal : r.vertical;
@@ -57,6 +58,7 @@ void writeMetricsCsv(const fs::path& file, const ClosedLoopRecord& r) {
       << m.iae << ',' << m.ise << ',' << m.itae << ',' << m.iac << ',' << m.tv << ',' << m.u_max
       << ',' << m.sat_fraction << ',' << m.settled << "\n";
   }
+  util::writeFileAtomic(file, f.view());
 }
 }  // namespace
 
@@ -75,8 +77,7 @@ double metricValue(const metrics::PlaneMetrics& m, std::string_view name) {
 }
 
 void writeClosedLoopTraces(const fs::path& file, const sim::ClosedLoopTrace& tr) {
-  std::ofstream f(file);
-  if (!f) throw InputError(file.string(), "", "cannot write file");
+  std::ostringstream f;
   f << csvHeader(kClosedLoopTraceColumns);
   char buf[1024];
   for (std::size_t k = 0; k < tr.t.size(); ++k) {
@@ -94,6 +95,7 @@ void writeClosedLoopTraces(const fs::path& file, const sim::ClosedLoopTrace& tr)
                   tr.flags[k]);
     f << buf;
   }
+  util::writeFileAtomic(file, f.view());
 }
 
 void writeClosedLoopRun(const fs::path& dir, const ClosedLoopRecord& r,

@@ -24,6 +24,32 @@ std::string hex64(std::uint64_t h) {
   return buf;
 }
 
+namespace {
+
+/// An evaluation record has the fields a resume and a report read, each of its type: refused
+/// here naming the line and the field, so no reader meets a JSON type error later.
+void checkRecord(const nlohmann::json& v, const std::string& path, std::size_t line) {
+  const std::string where = "line " + std::to_string(line);
+  auto bad = [&](const char* field, const char* expected) {
+    throw InputError(path, where + ": " + field,
+                     std::string("expected ") + expected + " (a damaged or hand-edited journal)");
+  };
+  if (!v.contains("type") || !v["type"].is_string()) bad("type", "a string");
+  if (v["type"].get_ref<const std::string&>() != "eval") return;
+  if (!v.contains("phase") || !v["phase"].is_string()) bad("phase", "a string");
+  if (!v.contains("iteration") || !v["iteration"].is_number_unsigned())
+    bad("iteration", "a non-negative integer");
+  if (!v.contains("x") || !v["x"].is_array()) bad("x", "an array of numbers");
+  for (const auto& xi : v["x"])
+    if (!xi.is_number()) bad("x", "an array of numbers");
+  // null: a non-finite cost (JSON has no Inf).
+  if (!v.contains("cost") || !(v["cost"].is_number() || v["cost"].is_null()))
+    bad("cost", "a number");
+  if (v.contains("status") && !v["status"].is_string()) bad("status", "a string");
+}
+
+}  // namespace
+
 JournalContents readJournal(const std::string& path) {
   const std::string text = util::readFile(path, "cannot read the journal");
   JournalContents j;
@@ -47,6 +73,7 @@ JournalContents readJournal(const std::string& path) {
       j.header = std::move(v);
       have_header = true;
     } else {
+      checkRecord(v, path, line);
       j.offsets.push_back(pos);
       j.evals.push_back(std::move(v));
     }
@@ -99,11 +126,12 @@ JournalWriter::JournalWriter(const std::string& path, bool truncate)
 
 void JournalWriter::write(const nlohmann::json& line) {
   out_ << line.dump() << '\n';
+  if (!out_) throw WriteError(path_, "appending to the journal failed");
 }
 
 void JournalWriter::flush() {
   out_.flush();
-  if (!out_) throw InputError(path_, "", "writing the journal failed");
+  if (!out_) throw WriteError(path_, "appending to the journal failed (disk full?)");
 }
 
 }  // namespace tras::results

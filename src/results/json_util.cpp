@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "results/names.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/file.hpp"
 
@@ -48,15 +49,13 @@ nlohmann::json readJsonFile(const fs::path& file) {
 }
 
 void writeJsonFile(const fs::path& file, const nlohmann::json& j) {
-  std::ofstream f(file, std::ios::binary | std::ios::trunc);
-  f << j.dump(2) << "\n";
-  if (!f) throw InputError(file.string(), "", "cannot write the file");
+  util::writeFileAtomic(file, j.dump(2) + "\n");
 }
 
 std::string copyInput(const std::string& file, const fs::path& dir) {
   const fs::path rel = fs::path(file::kInputs) / fs::path(file).filename();
   fs::create_directories(dir / file::kInputs);
-  fs::copy_file(file, dir / rel, fs::copy_options::overwrite_existing);
+  util::copyFileAtomic(file, dir / rel);
   return rel.generic_string();
 }
 

@@ -9,6 +9,7 @@
 #include "results/json_util.hpp"
 #include "results/names.hpp"
 #include "runtime/sha256.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/file.hpp"
 #include "util/time.hpp"
@@ -47,6 +48,11 @@ void listFiles(const fs::path& dir, Manifest& m) {
        it != fs::recursive_directory_iterator(); it.increment(ec)) {
     if (ec) break;
     const fs::path rel = fs::relative(it->path(), dir, ec);
+    // Hidden entries are the run's lock and writers' temporaries, not run files.
+    if (it->path().filename().string().front() == '.') {
+      if (it->is_directory()) it.disable_recursion_pending();
+      continue;
+    }
     if (isReportOutput(rel)) {
       if (it->is_directory()) it.disable_recursion_pending();
       continue;
@@ -133,9 +139,7 @@ void writeManifest(const fs::path& dir, Manifest m) {
                   {"files", m.files},
                   {"runs", m.runs}};
   const fs::path p = dir / file::kManifest;
-  std::ofstream f(p, std::ios::binary | std::ios::trunc);
-  f << j.dump(2) << "\n";
-  if (!f) throw InputError(p.string(), "", "cannot write the manifest");
+  util::writeFileAtomic(p, j.dump(2) + "\n");
 }
 
 bool hasManifest(const fs::path& dir) {

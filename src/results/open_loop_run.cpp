@@ -4,10 +4,12 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "results/json_util.hpp"
 #include "results/manifest.hpp"
 #include "results/names.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace tras::results {
@@ -34,8 +36,7 @@ Range rangeFrom(const json& j, const std::string& file, const char* key) {
 }  // namespace
 
 void writeOpenLoopTraces(const fs::path& file, const sim::Trace& tr) {
-  std::ofstream f(file);
-  if (!f) throw InputError(file.string(), "", "cannot write file");
+  std::ostringstream f;
   f << csvHeader(kOpenLoopTraceColumns);
   char buf[512];
   for (std::size_t k = 0; k < tr.t.size(); ++k) {
@@ -48,6 +49,7 @@ void writeOpenLoopTraces(const fs::path& file, const sim::Trace& tr) {
         tr.flags[k]);
     f << buf;
   }
+  util::writeFileAtomic(file, f.view());
 }
 
 OpenLoopSummary writeOpenLoopRun(const fs::path& dir, OpenLoopSummary s, const sim::Trace& tr,

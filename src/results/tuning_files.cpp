@@ -6,6 +6,7 @@
 
 #include "results/json_util.hpp"
 #include "results/names.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace tras::results {
@@ -85,9 +86,7 @@ void writeHistory(const fs::path& file, const std::vector<HistoryRow>& rows) {
   for (const auto& r : rows)
     s << r.phase << ',' << r.iteration << ',' << r.evaluations << ',' << r.batch_best << ','
       << r.best_cost << '\n';
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << s.str();
-  if (!out) throw InputError(file.string(), "", "cannot write the file");
+  util::writeFileAtomic(file, s.view());
 }
 
 std::vector<HistoryRow> readHistory(const fs::path& file) {
@@ -122,12 +121,12 @@ std::vector<HistoryRow> readHistory(const fs::path& file) {
 namespace tras::results {
 
 void writeCompareTable(const std::filesystem::path& file, const std::vector<CompareRow>& rows) {
-  std::ofstream csv(file);
+  std::ostringstream csv;
   csv << csvHeader(kCompareColumns);
   for (const auto& r : rows)
     csv << '"' << r.tuner << "\"," << r.phase << ',' << r.evaluations << ',' << r.median << ','
         << r.min << ',' << r.max << ',' << r.seeds << "\n";
-  if (!csv) throw InputError(file.string(), "", "cannot write the file");
+  util::writeFileAtomic(file, csv.view());
 }
 
 std::vector<CompareRow> readCompareTable(const std::filesystem::path& file) {

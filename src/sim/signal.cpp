@@ -39,6 +39,31 @@ struct Eval {
   }
 };
 
+/// max |s(t)| over [0, T] (an upper bound for the periodic shapes); inf when it overflows.
+struct MaxAbs {
+  double T;
+  double operator()(const Constant& s) const { return std::abs(s.value); }
+  double operator()(const Step& s) const {
+    return std::max(std::abs(s.initial), std::abs(s.final_value));
+  }
+  double operator()(const Sine& s) const { return std::abs(s.offset) + std::abs(s.amplitude); }
+  double operator()(const SumOfSines& s) const {
+    double v = std::abs(s.offset);
+    for (const Sine& c : s.components) v += std::abs(c.amplitude);
+    return v;
+  }
+  double operator()(const Square& s) const { return std::abs(s.offset) + std::abs(s.amplitude); }
+  double operator()(const Ramp& s) const {
+    const double end = T > s.start ? s.initial + s.slope * (T - s.start) : s.initial;
+    return std::max(std::abs(s.initial), std::abs(end));
+  }
+  double operator()(const Table& s) const {
+    double v = 0;
+    for (double x : s.v) v = std::max(v, std::abs(x));
+    return v;
+  }
+};
+
 struct MaxFreq {
   double operator()(const Sine& s) const { return s.frequency_hz; }
   double operator()(const Square& s) const { return s.frequency_hz; }
@@ -53,6 +78,10 @@ struct MaxFreq {
   }
 };
 }  // namespace
+
+double maxAbsOver(const Signal& s, double duration) {
+  return std::visit(MaxAbs{duration}, s);
+}
 
 double evaluate(const Signal& s, double t) {
   return std::visit(Eval{t}, s);

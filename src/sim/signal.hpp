@@ -37,6 +37,9 @@ using Signal = std::variant<Constant, Step, Sine, SumOfSines, Square, Ramp, Tabl
 
 /// Value of a signal at time t.
 double evaluate(const Signal& s, double t);
+/// An upper bound of |s(t)| over [0, duration] (exact for constant, step, ramp, table); not
+/// finite when the signal overflows there (a ramp slope of 1e308).
+double maxAbsOver(const Signal& s, double duration);
 /// Values at t_k = k Ts, k = 0..n-1.
 std::vector<double> sample(const Signal& s, double Ts, int n);
 /// Highest frequency (Hz) the signal contains (0 for non-periodic ones); for Nyquist checks.

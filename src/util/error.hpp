@@ -28,6 +28,19 @@ class InputError : public std::runtime_error {
   std::string file_, key_, expected_;
 };
 
+/// An output file that could not be written (disk full, no permission, a read-only folder): the
+/// CLI exits with 3. Nothing half-written is left under the final name (util/atomic_file.hpp).
+class WriteError : public std::runtime_error {
+ public:
+  WriteError(std::string path, const std::string& why)
+      : std::runtime_error(path + ": cannot write the file (" + why + ")"),
+        path_(std::move(path)) {}
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
 /// A numerical or physical failure (no trim point, a diverging run) that is not the user's typo.
 class ModelError : public std::runtime_error {
  public:
