@@ -30,6 +30,15 @@ find_package(ZLIB REQUIRED)  # miCOMPRESSED elements of MAT v5 files (src/config
 add_library(tras_warnings INTERFACE)
 target_compile_options(tras_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+# The fuzzing build (clang): the project's libraries carry the fuzzer's coverage and the
+# sanitizers, so the harnesses in tests/fuzz see inside the loaders. Eigen's heap path as in
+# .ci/sanitize (the reason is given there).
+if(TRAS_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
 add_subdirectory(tuners)
 
@@ -40,12 +49,11 @@ if(TRAS_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(TRAS_BUILD_FUZZERS)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    add_subdirectory(tests/fuzz)
-  else()
-    message(WARNING "TRAS_BUILD_FUZZERS needs clang (CXX=clang++); no fuzzers built")
-  endif()
+if(TRAS_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(WARNING "TRAS_BUILD_FUZZERS needs clang (CXX=clang++); no fuzzers built")
+endif()
+if(TRAS_BUILD_FUZZERS OR TRAS_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)  # fuzzers (clang) or their corpus replays in the suite
 endif()
 
 if(TRAS_BUILD_BENCHMARKS)

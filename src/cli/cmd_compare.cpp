@@ -75,7 +75,8 @@ void addCompareCommand(CLI::App& app, std::function<int()>& run) {
       "Default tuners: pso, pso with constriction, direct-l, crs2, isres, esch, neldermead,\n"
       "bobyqa, hybrid, lhs, random.\n"
       "Results: <out>/<campaign>/<id>/table.md, table.csv, runs/<campaign>/<tuner>_seed<k>/.\n"
-      "Exit codes: 0 done, 2 bad input (campaign, tuner spec), 1 internal error.");
+      "Exit codes: 0 done, 2 bad input (campaign, tuner spec), 3 an output could not be written,\n"
+      "1 internal error.");
   c->add_option("CAMPAIGN", o.campaign, "campaign file (e.g. scenarios/campaigns/paper.yaml)")
       ->required();
   c->add_option("--tuner", o.tuners, "tuner spec (repeatable; default: the list below)");

@@ -49,7 +49,10 @@ int runExport(const Options& o) {
   const std::string stem = o.stem.empty() ? s.gains.name : o.stem;
   if (o.stem.empty()) requirePlainName(stem, "--name (default: the controller's name)");
   const fs::path dir(o.out);
-  fs::create_directories(dir);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(dir.string(), "--out", "exists and is not a folder");
+  util::createDirectories(dir, "--out");
   const std::string checksum = exporter::toDocument(s).find("checksum")->find("value")->string;
   std::printf("export %s: %s (%s), Ts = %g s, checksum %s\n", s.gains.name.c_str(),
               s.gains.controller.c_str(), s.gains.structure.c_str(), s.gains.Ts, checksum.c_str());

@@ -56,7 +56,8 @@ void addIdentifyCommand(CLI::App& app, std::function<int()>& run) {
       "identification.json, fit_estimation.csv, fit_validation.csv, static_fit.csv,\n"
       "replay.yaml, inputs/, manifest.json and the report. Bad data (non-increasing or non-uniform "
       "time, NaN/Inf, length\n"
-      "mismatch, implausible units) exits 2 naming the file, signal and sample.");
+      "mismatch, implausible units) exits 2 naming the file, signal and sample; an output that\n"
+      "cannot be written exits 3; an --out folder holding another run is refused unless --force.");
   c->add_option("config", o.config, "identification config (tras-identify/1)")->required();
   c->add_option("--out", o.out, "output directory (default results/identify-<config stem>)");
   c->add_option("--threads", o.threads, "Ceres threads (default: the config's, else 1)");

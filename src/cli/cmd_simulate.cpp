@@ -136,7 +136,9 @@ void addSimulateCommand(CLI::App& app, std::function<int()>& run) {
       "loop; writes results/<scenario>__<controller>/traces.csv (references, outputs, states,\n"
       "u, saturated u, observer estimates, integrator states), metrics.json, metrics.csv and\n"
       "the inputs, and prints the metrics per plane. A failed run (non-finite state, end stop,\n"
-      "rotor overspeed) is reported with its penalty and exits 0; bad input exits 2.");
+      "rotor overspeed) is reported with its penalty and exits 0; bad input exits 2; an output\n"
+      "that cannot be written (disk full) exits 3. An --out folder holding another run is refused\n"
+      "unless --force (which replaces that run): runs are never mixed in one folder.");
   c->add_option("SCENARIO", o.scenario, "scenario file (e.g. scenarios/openloop_default.yaml)")
       ->required();
   c->add_option("--controller,-c", o.controller,

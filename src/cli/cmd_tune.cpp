@@ -304,7 +304,9 @@ void addTuneCommand(CLI::App& app, std::function<int()>& run) {
       "uninterrupted run. Ctrl-C stops after the current batch, leaving a consistent journal,\n"
       "prints the resume command and exits 130.\n"
       "Exit codes: 0 done, 2 bad input (campaign file, unknown tuner, run exists, journal\n"
-      "mismatch), 1 internal error, 130 interrupted.");
+      "mismatch, run in use by another tras process: the run folder is locked while a tune or\n"
+      "resume writes it), 3 an output could not be written (disk full), 1 internal error,\n"
+      "130 interrupted.");
   c->add_option("CAMPAIGN", o.campaign, "campaign file (e.g. scenarios/campaigns/paper_pso.yaml)")
       ->required();
   c->add_option("--run", o.run_id, "run id (default: a timestamp); required with --resume");

@@ -248,7 +248,7 @@ std::pair<fs::path, std::shared_ptr<const util::DirLock>> openRunDir(const confi
   } else {
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
       throw InputError(dir.string(), "--run", "exists and is not a folder");
-    fs::create_directories(dir);
+    util::createDirectories(dir, "--out");
   }
   auto lock = std::make_shared<const util::DirLock>(dir);
   if (o.resume) {

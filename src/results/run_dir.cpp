@@ -4,6 +4,7 @@
 
 #include "results/manifest.hpp"
 #include "results/names.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace tras::results {
@@ -14,8 +15,7 @@ std::unique_ptr<util::DirLock> prepareRunDir(const fs::path& dir, bool force,
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError(dir.string(), option, "exists and is not a folder; name a folder for the run");
-  fs::create_directories(dir, ec);
-  if (ec) throw WriteError(dir.string(), "cannot create the folder: " + ec.message());
+  util::createDirectories(dir, option);
   auto lock = std::make_unique<util::DirLock>(dir);
   std::vector<fs::path> old;
   for (const auto& e : fs::directory_iterator(dir, ec))

@@ -99,6 +99,20 @@ inline void writeFileAtomic(const std::filesystem::path& path,
   writeFileAtomic(path, ss.view());
 }
 
+/// Creates `dir` and its parents. A path component that is a file is bad input (InputError
+/// naming `option`); any other failure (permissions, a full disk) is a WriteError.
+inline void createDirectories(const std::filesystem::path& dir, const std::string& option) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(dir, ec)) return;
+  std::filesystem::create_directories(dir, ec);
+  if (!ec) return;
+  if (ec == std::errc::not_a_directory || ec == std::errc::file_exists)
+    throw InputError(dir.string(), option,
+                     "cannot create the folder: it, or a folder above it, exists and is not a "
+                     "folder");
+  throw WriteError(dir.string(), "cannot create the folder: " + ec.message());
+}
+
 /// Copies `from` to `to` through writeFileAtomic; InputError when `from` cannot be read.
 inline void copyFileAtomic(const std::filesystem::path& from, const std::filesystem::path& to) {
   writeFileAtomic(to, readFile(from.string()));

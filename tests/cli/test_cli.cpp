@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -296,4 +297,163 @@ TEST(Cli, CompareBadTunerSpecIsBadInput) {
                 " --id ok --tuner lhs"),
             0);
   EXPECT_TRUE(fs::exists(out / "tiny_pso" / "ok" / "table.md"));
+}
+
+namespace {
+// Runs `tras args` with every file limited to `limit_kb` kB (RLIMIT_FSIZE; SIGXFSZ ignored, so
+// a write past it fails with EFBIG as a full disk fails with ENOSPC); stdout+stderr in `out`.
+int runFileLimited(const std::string& args, int limit_kb, std::string& out) {
+  const fs::path log = fs::temp_directory_path() / ("tras_cli_full_" + std::to_string(getpid()));
+  const std::string cmd = "bash -c 'trap \"\" XFSZ; ulimit -f " + std::to_string(limit_kb) +
+                          "; exec " + TRAS_BINARY + " " + args + "' > '" + log.string() +
+                          "' 2>&1";
+  const int st = std::system(cmd.c_str());
+  out = slurp(log);
+  fs::remove(log);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+}  // namespace
+
+// A full disk: every command that writes fails with exit 3 naming the file, prints no "wrote",
+// and leaves no truncated file under a final name (export wrote four 0-byte files before).
+TEST(Cli, AFullDiskIsExit3AndLeavesNoTruncatedFiles) {
+  const fs::path out = fs::temp_directory_path() / ("tras_cli_full_out_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  std::string log;
+  EXPECT_EQ(runFileLimited("export " + kSrc + "/scenarios/controllers/dilqrc_paper.yaml --out " +
+                               out.string() + " --format json,mat,m,h --name g",
+                           0, log),
+            3)
+      << log;
+  EXPECT_EQ(log.find("wrote"), std::string::npos) << log;
+  EXPECT_NE(log.find("cannot write the file"), std::string::npos) << log;
+  for (const char* ext : {".json", ".mat", ".m", ".h"})
+    EXPECT_FALSE(fs::exists(out / (std::string("g") + ext))) << ext;
+  // The .mat writer (matio) under a limit it meets part-way: refused, not a short file.
+  EXPECT_EQ(runFileLimited("export " + kSrc + "/scenarios/controllers/dilqrc_paper.yaml --out " +
+                               out.string() + " --format mat --name g",
+                           1, log),
+            3)
+      << log;
+  EXPECT_FALSE(fs::exists(out / "g.mat"));
+  // simulate: traces of 3001 rows do not fit in 1 kB.
+  const fs::path sim = out / "sim";
+  EXPECT_EQ(runFileLimited("simulate " + kSrc + "/scenarios/openloop_default.yaml --quiet --out " +
+                               sim.string(),
+                           1, log),
+            3)
+      << log;
+  EXPECT_NE(log.find("traces.csv: cannot write the file"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(sim / "traces.csv"));
+  EXPECT_FALSE(fs::exists(sim / "manifest.json"));
+  fs::remove_all(out);
+}
+
+// A folder is one run: a second simulate into it is refused unless --force, which replaces the
+// earlier run completely (an open-loop run over a closed-loop one keeps no metrics or report).
+TEST(Cli, SimulateNeverMixesRuns) {
+  const fs::path out = fs::temp_directory_path() / ("tras_cli_mix_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const std::string closed = "simulate " + kSrc + "/scenarios/paper_step.yaml --controller " +
+                             kSrc + "/scenarios/controllers/dilqrc_paper.yaml --quiet --out " +
+                             out.string();
+  const std::string open =
+      "simulate " + kSrc + "/scenarios/openloop_default.yaml --quiet --no-report --out " +
+      out.string();
+  ASSERT_EQ(run(closed), 0);
+  ASSERT_TRUE(fs::exists(out / "metrics.json"));
+  std::string err;
+  EXPECT_EQ(runErr(open, err), 2);
+  EXPECT_NE(err.find("holds a simulate-closed-loop run ('paper-step'"), std::string::npos) << err;
+  EXPECT_NE(err.find("pass --force"), std::string::npos) << err;
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));  // untouched
+  ASSERT_EQ(run(open + " --force"), 0);
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  for (const char* stale : {"metrics.json", "metrics.csv", "report.html", "report.md"})
+    EXPECT_FALSE(fs::exists(out / stale)) << stale;
+  for (const auto& e : fs::directory_iterator(out / "inputs"))
+    EXPECT_TRUE(e.path().filename() == "openloop_default.yaml" ||
+                e.path().filename() == "inteco.yaml")
+        << e.path();
+  const std::string manifest = slurp(out / "manifest.json");
+  EXPECT_NE(manifest.find("simulate-open-loop"), std::string::npos);
+  EXPECT_EQ(manifest.find(".tras.lock"), std::string::npos);  // the lock is not a run file
+  fs::remove_all(out);
+}
+
+// Two tunes of one run id started together: exactly one runs, the other is refused (exit 2:
+// the run is in use, or exists); a concurrent resume is refused while the run is locked.
+TEST(Cli, ConcurrentTunesOfOneRunIdRunOnce) {
+  const fs::path campaign = tinyCampaign("pso");
+  const fs::path out = campaign.parent_path() / "results_race";
+  fs::remove_all(out);
+  const std::string base = std::string(TRAS_BINARY) + " tune " + campaign.string() +
+                           " --quiet --no-report --out " + out.string() + " --run same";
+  const fs::path e1 = out.parent_path() / "race1.err", e2 = out.parent_path() / "race2.err";
+  const std::string both = "(" + base + " 2> " + e1.string() + "; echo $? > " + e1.string() +
+                           ".rc) & (" + base + " 2> " + e2.string() + "; echo $? > " +
+                           e2.string() + ".rc) & wait";
+  ASSERT_EQ(std::system(("bash -c '" + both + "'").c_str()), 0);
+  const int rc1 = std::stoi(slurp(e1.string() + ".rc")), rc2 = std::stoi(slurp(e2.string() + ".rc"));
+  EXPECT_EQ(std::min(rc1, rc2), 0) << slurp(e1) << slurp(e2);
+  EXPECT_EQ(std::max(rc1, rc2), 2) << slurp(e1) << slurp(e2);
+  const std::string loser = rc1 == 2 ? slurp(e1) : slurp(e2);
+  EXPECT_TRUE(loser.find("in use by another tras process") != std::string::npos ||
+              loser.find("a run with this id exists") != std::string::npos)
+      << loser;
+  // The journal is one run's: a header and 24 evaluations, each line once.
+  const std::string journal = slurp(out / "tiny_pso" / "same" / "journal.jsonl");
+  EXPECT_EQ(std::count(journal.begin(), journal.end(), '\n'), 25);
+  fs::remove_all(out);
+}
+
+// Ctrl-C: the printed resume command names --out (it failed without it) and runs as printed.
+TEST(Cli, InterruptedTunePrintsAResumeCommandWithOut) {
+  const fs::path campaign = tinyCampaign("pso");
+  const fs::path out = campaign.parent_path() / "results_sigint";
+  fs::remove_all(out);
+  const fs::path err = out.parent_path() / "sigint.err";
+  // SIGINT once the journal holds its first batch (the campaign runs 6 batches of 4-8).
+  const std::string journal = (out / "tiny_pso" / "i1" / "journal.jsonl").string();
+  const std::string script = std::string(TRAS_BINARY) + " tune " + campaign.string() +
+                             " --quiet --no-report --threads 1 --out " + out.string() +
+                             " --run i1 2> " + err.string() + " & p=$!; for i in $(seq 600); do "
+                             "[ -f " + journal + " ] && [ $(wc -l < " + journal +
+                             ") -gt 2 ] && break; sleep 0.05; done; kill -INT $p; wait $p; echo "
+                             "$? > " + err.string() + ".rc";
+  std::system(("bash -c '" + script + "'").c_str());
+  const std::string msg = slurp(err);
+  const int rc = std::stoi(slurp(err.string() + ".rc"));
+  if (rc == 0) GTEST_SKIP() << "the run finished before the interrupt reached it";
+  EXPECT_EQ(rc, 130) << msg;
+  const std::string expect = "resume with: tras tune " + campaign.string() + " --out " +
+                             out.string() + " --run i1 --resume --no-report";
+  ASSERT_NE(msg.find(expect), std::string::npos) << msg;
+  // ... and the command, as printed, finishes the run.
+  const std::string cmd = msg.substr(msg.find(expect) + std::string("resume with: tras").size(),
+                                     expect.size() - std::string("resume with: tras").size());
+  EXPECT_EQ(run(cmd + " --quiet"), 0) << cmd;
+  EXPECT_TRUE(fs::exists(out / "tiny_pso" / "i1" / "best.json"));
+  fs::remove_all(out);
+}
+
+// A run killed before its journal existed (a folder with only the campaign copy): --resume
+// explains, and a fresh run with the same id reuses the folder.
+TEST(Cli, ARunKilledBeforeItsJournalIsExplainedAndReused) {
+  const fs::path campaign = tinyCampaign("pso");
+  const fs::path out = campaign.parent_path() / "results_early";
+  fs::remove_all(out);
+  fs::create_directories(out / "tiny_pso" / "k1");
+  fs::copy_file(campaign, out / "tiny_pso" / "k1" / "tiny_pso.yaml");
+  const std::string base =
+      "tune " + campaign.string() + " --quiet --no-report --out " + out.string() + " --run k1";
+  std::string err;
+  EXPECT_EQ(runErr(base + " --resume", err), 2);
+  EXPECT_NE(err.find("start it afresh with the same --run"), std::string::npos) << err;
+  EXPECT_EQ(run(base), 0);
+  EXPECT_TRUE(fs::exists(out / "tiny_pso" / "k1" / "best.json"));
+  // best_design.yaml names its models relative to the run folder (the folder is portable).
+  const std::string design = slurp(out / "tiny_pso" / "k1" / "best_design.yaml");
+  EXPECT_EQ(design.find(kSrc), std::string::npos) << design;
+  fs::remove_all(out);
 }

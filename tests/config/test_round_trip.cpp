@@ -193,3 +193,20 @@ TEST(RoundTrip, EveryShippedIntecoModelFileWritesBackToTheSameValues) {
   }
   EXPECT_GE(n, 2);
 }
+
+// A written controller's design names its model files relative to the folder it is written to
+// (a run folder moved together with the repository still loads); the copy moved elsewhere with
+// the same relative layout loads to the same values.
+TEST(RoundTrip, WrittenDesignNamesModelsRelativeToItsFolder) {
+  const config::ControllerFile a =
+      config::loadControllerFile(kSrc + "/scenarios/controllers/dilqrc_inteco_hover.yaml");
+  const fs::path dir = tmp() / "rel" / "run";
+  fs::create_directories(dir);
+  config::writeControllerFile(a, (dir / "c.yaml").string(), "d.yaml");
+  std::ifstream in(dir / "d.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("model: /"), std::string::npos) << text;
+  EXPECT_NE(text.find("model: ../"), std::string::npos) << text;
+  const config::ControllerFile b = config::loadControllerFile((dir / "c.yaml").string());
+  expectSameDesign(a.dilqrc.design, b.dilqrc.design);
+}

@@ -65,9 +65,12 @@ TEST(ReportCli, SimulateThenReport) {
 
 TEST(ReportCli, AnalyzeMarksAgreeWithTheSampledResponse) {
   const fs::path d = freshDir("cli-analyze");
-  ASSERT_EQ(tras("analyze scenarios/designs/paper_table3.yaml --json --out " + d.string(),
-                 d / "analysis.json"),
+  // stdout goes beside the folder (a file in it before the run would make it a foreign folder,
+  // which analyze refuses), then into it, where `tras report` reads analysis.json.
+  const fs::path json_out = d.string() + ".analysis.json";
+  ASSERT_EQ(tras("analyze scenarios/designs/paper_table3.yaml --json --out " + d.string(), json_out),
             0);
+  fs::rename(json_out, d / "analysis.json");
   const auto j = nlohmann::json::parse(slurp(d / "analysis.json"));
   for (const char* p : {"horizontal", "vertical"}) {
     const auto t = readTable((d / (std::string(p) + "_freqresp.csv")).string());
