@@ -72,7 +72,8 @@ void addReportCommand(CLI::App& app, std::function<int()>& run) {
   c->add_flag("--quiet,-q", o.quiet, "print nothing but errors");
   c->footer(
       "gnuplot: the executable in $TRAS_GNUPLOT, else `gnuplot` on the PATH (pngcairo terminal,\n"
-      "else png). Exit codes: 0 written, 2 not a run directory or a bad option, 3 an output could not\n"
+      "else png). Exit codes: 0 written, 2 not a run directory or a bad option, 3 an output could "
+      "not\n"
       "be written, 1 internal error.");
   c->callback([&run] { run = [] { return report(o); }; });
 }

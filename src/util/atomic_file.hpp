@@ -26,8 +26,13 @@ class AtomicFile {
  public:
   explicit AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
     static std::atomic<unsigned> counter{0};
-    const std::string name = "." + target_.filename().string() + ".tmp-" +
-                             std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    // Appended piece by piece: GCC 12's -Wrestrict misfires on "." + std::string.
+    std::string name(1, '.');
+    name.append(target_.filename().string());
+    name.append(".tmp-");
+    name.append(std::to_string(::getpid()));
+    name.push_back('-');
+    name.append(std::to_string(counter++));
     temp_ = target_.parent_path() / name;
     fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd_ < 0) fail(errno);

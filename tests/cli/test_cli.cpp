@@ -305,8 +305,7 @@ namespace {
 int runFileLimited(const std::string& args, int limit_kb, std::string& out) {
   const fs::path log = fs::temp_directory_path() / ("tras_cli_full_" + std::to_string(getpid()));
   const std::string cmd = "bash -c 'trap \"\" XFSZ; ulimit -f " + std::to_string(limit_kb) +
-                          "; exec " + TRAS_BINARY + " " + args + "' > '" + log.string() +
-                          "' 2>&1";
+                          "; exec " + TRAS_BINARY + " " + args + "' > '" + log.string() + "' 2>&1";
   const int st = std::system(cmd.c_str());
   out = slurp(log);
   fs::remove(log);
@@ -317,7 +316,8 @@ int runFileLimited(const std::string& args, int limit_kb, std::string& out) {
 // A full disk: every command that writes fails with exit 3 naming the file, prints no "wrote",
 // and leaves no truncated file under a final name (export wrote four 0-byte files before).
 TEST(Cli, AFullDiskIsExit3AndLeavesNoTruncatedFiles) {
-  const fs::path out = fs::temp_directory_path() / ("tras_cli_full_out_" + std::to_string(getpid()));
+  const fs::path out =
+      fs::temp_directory_path() / ("tras_cli_full_out_" + std::to_string(getpid()));
   fs::remove_all(out);
   std::string log;
   EXPECT_EQ(runFileLimited("export " + kSrc + "/scenarios/controllers/dilqrc_paper.yaml --out " +
@@ -357,9 +357,9 @@ TEST(Cli, SimulateNeverMixesRuns) {
   const std::string closed = "simulate " + kSrc + "/scenarios/paper_step.yaml --controller " +
                              kSrc + "/scenarios/controllers/dilqrc_paper.yaml --quiet --out " +
                              out.string();
-  const std::string open =
-      "simulate " + kSrc + "/scenarios/openloop_default.yaml --quiet --no-report --out " +
-      out.string();
+  const std::string open = "simulate " + kSrc +
+                           "/scenarios/openloop_default.yaml --quiet --no-report --out " +
+                           out.string();
   ASSERT_EQ(run(closed), 0);
   ASSERT_TRUE(fs::exists(out / "metrics.json"));
   std::string err;
@@ -391,10 +391,11 @@ TEST(Cli, ConcurrentTunesOfOneRunIdRunOnce) {
                            " --quiet --no-report --out " + out.string() + " --run same";
   const fs::path e1 = out.parent_path() / "race1.err", e2 = out.parent_path() / "race2.err";
   const std::string both = "(" + base + " 2> " + e1.string() + "; echo $? > " + e1.string() +
-                           ".rc) & (" + base + " 2> " + e2.string() + "; echo $? > " +
-                           e2.string() + ".rc) & wait";
+                           ".rc) & (" + base + " 2> " + e2.string() + "; echo $? > " + e2.string() +
+                           ".rc) & wait";
   ASSERT_EQ(std::system(("bash -c '" + both + "'").c_str()), 0);
-  const int rc1 = std::stoi(slurp(e1.string() + ".rc")), rc2 = std::stoi(slurp(e2.string() + ".rc"));
+  const int rc1 = std::stoi(slurp(e1.string() + ".rc")),
+            rc2 = std::stoi(slurp(e2.string() + ".rc"));
   EXPECT_EQ(std::min(rc1, rc2), 0) << slurp(e1) << slurp(e2);
   EXPECT_EQ(std::max(rc1, rc2), 2) << slurp(e1) << slurp(e2);
   const std::string loser = rc1 == 2 ? slurp(e1) : slurp(e2);
@@ -417,10 +418,13 @@ TEST(Cli, InterruptedTunePrintsAResumeCommandWithOut) {
   const std::string journal = (out / "tiny_pso" / "i1" / "journal.jsonl").string();
   const std::string script = std::string(TRAS_BINARY) + " tune " + campaign.string() +
                              " --quiet --no-report --threads 1 --out " + out.string() +
-                             " --run i1 2> " + err.string() + " & p=$!; for i in $(seq 600); do "
-                             "[ -f " + journal + " ] && [ $(wc -l < " + journal +
+                             " --run i1 2> " + err.string() +
+                             " & p=$!; for i in $(seq 600); do "
+                             "[ -f " +
+                             journal + " ] && [ $(wc -l < " + journal +
                              ") -gt 2 ] && break; sleep 0.05; done; kill -INT $p; wait $p; echo "
-                             "$? > " + err.string() + ".rc";
+                             "$? > " +
+                             err.string() + ".rc";
   std::system(("bash -c '" + script + "'").c_str());
   const std::string msg = slurp(err);
   const int rc = std::stoi(slurp(err.string() + ".rc"));
@@ -455,5 +459,28 @@ TEST(Cli, ARunKilledBeforeItsJournalIsExplainedAndReused) {
   // best_design.yaml names its models relative to the run folder (the folder is portable).
   const std::string design = slurp(out / "tiny_pso" / "k1" / "best_design.yaml");
   EXPECT_EQ(design.find(kSrc), std::string::npos) << design;
+  fs::remove_all(out);
+}
+
+// A static-only identification into the folder of an earlier (dynamic) one: refused, and with
+// --force the earlier run's fit CSVs and replay are gone (they described another fit).
+TEST(Cli, IdentifyNeverKeepsAnEarlierRunsFits) {
+  const fs::path out = fs::temp_directory_path() / ("tras_cli_ident_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  fs::copy_file(kSrc + "/tests/cli/fixtures/manifest.json", out / "manifest.json");
+  for (const char* f : {"fit_estimation.csv", "fit_validation.csv", "replay.yaml"})
+    std::ofstream(out / f) << "stale\n";
+  const std::string cmd = "identify " + kSrc +
+                          "/scenarios/identify/static_tables.yaml --quiet --no-report --out " +
+                          out.string();
+  std::string err;
+  EXPECT_EQ(runErr(cmd, err), 2);
+  EXPECT_NE(err.find("pass --force"), std::string::npos) << err;
+  EXPECT_TRUE(fs::exists(out / "fit_estimation.csv"));
+  ASSERT_EQ(runErr(cmd + " --force", err), 0) << err;
+  EXPECT_TRUE(fs::exists(out / "static_fit.csv"));
+  for (const char* f : {"fit_estimation.csv", "fit_validation.csv", "replay.yaml"})
+    EXPECT_FALSE(fs::exists(out / f)) << f;
   fs::remove_all(out);
 }

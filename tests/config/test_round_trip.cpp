@@ -178,7 +178,8 @@ TEST(RoundTrip, EveryShippedIntecoModelFileWritesBackToTheSameValues) {
         (tmp() / e.path().filename()).string());
     EXPECT_EQ(b.description, "round trip: \"quoted\"\nand a second line");
     for (const auto& info : config::parameterInfo("inteco"))
-      EXPECT_EQ(config::parameterValue(a.model, info.key), config::parameterValue(b.model, info.key))
+      EXPECT_EQ(config::parameterValue(a.model, info.key),
+                config::parameterValue(b.model, info.key))
           << info.key;
     const auto& q = std::get<model::IntecoModel<double>>(b.model).params();
     for (auto c : {&model::IntecoParams<double>::tail, &model::IntecoParams<double>::main}) {

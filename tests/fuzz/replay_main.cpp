@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
   std::size_t n = 0;
   auto one = [&n](const fs::path& p) {
     std::ifstream f(p, std::ios::binary);
-    const std::vector<char> b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::vector<char> b((std::istreambuf_iterator<char>(f)),
+                              std::istreambuf_iterator<char>());
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(b.data()), b.size());
     // Every truncation of a seed too (a torn file must be refused, never crash).
     if (b.size() < 20000)

@@ -68,8 +68,8 @@ TEST(ReportCli, AnalyzeMarksAgreeWithTheSampledResponse) {
   // stdout goes beside the folder (a file in it before the run would make it a foreign folder,
   // which analyze refuses), then into it, where `tras report` reads analysis.json.
   const fs::path json_out = d.string() + ".analysis.json";
-  ASSERT_EQ(tras("analyze scenarios/designs/paper_table3.yaml --json --out " + d.string(), json_out),
-            0);
+  ASSERT_EQ(
+      tras("analyze scenarios/designs/paper_table3.yaml --json --out " + d.string(), json_out), 0);
   fs::rename(json_out, d / "analysis.json");
   const auto j = nlohmann::json::parse(slurp(d / "analysis.json"));
   for (const char* p : {"horizontal", "vertical"}) {
