@@ -323,7 +323,7 @@ std::vector<Case> cases() {
                  "at most 1024 threads"});
   // --- References that overflow to inf within the run.
   for (const char* r : {"{type: ramp, slope: 1e308}", "{type: ramp, slope: -1e308, start: 0}",
-                        "{type: ramp, slope: 1e307, initial: 1e308}",
+                        "{type: ramp, slope: 1e307, initial: 1.7e308}",
                         "{type: sine, amplitude: 1e308, frequency_hz: 0.1, offset: 1e308}"})
     v.push_back(
         {"reference overflow",
@@ -458,6 +458,56 @@ std::vector<Case> cases() {
                "identify " + kSrc + "/scenarios/identify/static_tables.yaml --quiet --out {d}/o",
                2,
                "exists and is not a folder"});
+  // --- Controller and identification files: repeated and complex keys too.
+  const std::string ctl = tras::util::readFile(kSrc + "/scenarios/controllers/ccpidc_manual.yaml");
+  const std::string sim_ctl = "simulate {d}/s.yaml --controller {d}/ctl.yaml --out {d}/o --quiet";
+  for (const char* line :
+       {"name: again\n", "Ts: 0.02\n", "controller: ccpidc\n", "derivative_on: error\n",
+        "saturation: {u_h: [-1, 1], u_v: [-1, 1]}\n", "offset: {u_h: 0, u_v: 0}\n"})
+    v.push_back({"yaml duplicate key",
+                 std::string("controller ") + line,
+                 {{"s.yaml", scenarioText()}, {"ctl.yaml", ctl + line}},
+                 sim_ctl,
+                 2,
+                 "duplicate key"});
+  for (const char* term : {"h_to_uh", "v_to_uv", "h_to_uv", "v_to_uh"})
+    v.push_back({"yaml duplicate key",
+                 std::string("controller pid.") + term,
+                 {{"s.yaml", scenarioText()},
+                  {"ctl.yaml",
+                   replaced(ctl, "pid:",
+                            std::string("pid:\n  ") + term + ": {kp: 9, ki: 0, kd: 0, tf: 0.05}")}},
+                 sim_ctl,
+                 2,
+                 std::string("pid.") + term + ": duplicate key"});
+  v.push_back({"yaml complex key",
+               "controller",
+               {{"s.yaml", scenarioText()}, {"ctl.yaml", ctl + "? [kp, ki]\n: 1\n"}},
+               sim_ctl,
+               2,
+               "complex key"});
+  const std::string idc =
+      replaceAll(tras::util::readFile(kSrc + "/scenarios/identify/static_tables.yaml"), ": ../",
+                 ": " + kSrc + "/scenarios/");
+  for (const char* line : {"name: x\n", "model: m.yaml\n"})
+    v.push_back({"yaml duplicate key",
+                 std::string("identify ") + line,
+                 {{"i.yaml", idc + line}},
+                 "identify {d}/i.yaml --quiet --out {d}/o",
+                 2,
+                 "duplicate key"});
+  v.push_back({"yaml duplicate key",
+               "identify static.degree",
+               {{"i.yaml", replaced(idc, "  degree: 5\n", "  degree: 5\n  degree: 3\n")}},
+               "identify {d}/i.yaml --quiet --out {d}/o",
+               2,
+               "static.degree: duplicate key"});
+  v.push_back({"yaml complex key",
+               "identify",
+               {{"i.yaml", idc + "? {a: 1}\n: 2\n"}},
+               "identify {d}/i.yaml --quiet --out {d}/o",
+               2,
+               "complex key"});
   // --- R floor: R = 1e-12 is a valid (cheap-control) weight; 0 and 1e-17 are not.
   v.push_back({"design weights",
                "R = 1e-12 accepted",

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -55,6 +56,10 @@ const fs::path& scratch() {
         fs::create_symlink(e.path(), r / name);
       }
     }
+    std::atexit([] {
+      std::error_code ec;
+      fs::remove_all(fs::temp_directory_path() / ("tras_fuzz_" + std::to_string(::getpid())), ec);
+    });
     return r;
   }();
   return root;
