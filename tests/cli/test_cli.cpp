@@ -304,8 +304,11 @@ namespace {
 // a write past it fails with EFBIG as a full disk fails with ENOSPC); stdout+stderr in `out`.
 int runFileLimited(const std::string& args, int limit_kb, std::string& out) {
   const fs::path log = fs::temp_directory_path() / ("tras_cli_full_" + std::to_string(getpid()));
-  const std::string cmd = "bash -c 'trap \"\" XFSZ; ulimit -f " + std::to_string(limit_kb) +
-                          "; exec " + TRAS_BINARY + " " + args + "' > '" + log.string() + "' 2>&1";
+  // The output goes through a pipe to a `cat` outside the limit (a file opened by the limited
+  // shell could not hold it either).
+  const std::string cmd = "bash -c '(trap \"\" XFSZ; ulimit -f " + std::to_string(limit_kb) +
+                          "; exec " + TRAS_BINARY + " " + args + ") 2>&1 | cat > " + log.string() +
+                          "; exit ${PIPESTATUS[0]}'";
   const int st = std::system(cmd.c_str());
   out = slurp(log);
   fs::remove(log);
@@ -402,9 +405,9 @@ TEST(Cli, ConcurrentTunesOfOneRunIdRunOnce) {
   EXPECT_TRUE(loser.find("in use by another tras process") != std::string::npos ||
               loser.find("a run with this id exists") != std::string::npos)
       << loser;
-  // The journal is one run's: a header and 24 evaluations, each line once.
+  // The journal is one run's: a header and 2 x 24 evaluations (two planes), each line once.
   const std::string journal = slurp(out / "tiny_pso" / "same" / "journal.jsonl");
-  EXPECT_EQ(std::count(journal.begin(), journal.end(), '\n'), 25);
+  EXPECT_EQ(std::count(journal.begin(), journal.end(), '\n'), 49);
   fs::remove_all(out);
 }
 
