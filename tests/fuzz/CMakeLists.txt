@@ -22,7 +22,12 @@ function(tras_fuzz_harness exe target)
                                             TRAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   if(target STREQUAL "gain_file")
-    target_link_libraries(${exe} PRIVATE tras_runtime_gainfile)
+    # The runtime sources directly, as C++17 (the rig's loader is C++17; clang 14 with
+    # libstdc++ 12 rejects runtime/json.hpp's recursive Value in C++20: constexpr vector).
+    target_sources(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/src/runtime/gain_file.cpp
+                                  ${PROJECT_SOURCE_DIR}/src/runtime/json.cpp
+                                  ${PROJECT_SOURCE_DIR}/src/runtime/sha256.cpp)
+    set_target_properties(${exe} PROPERTIES CXX_STANDARD 17)
   elseif(target STREQUAL "identify")
     target_sources(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/src/identify/identify_config.cpp)
     target_link_libraries(${exe} PRIVATE tras_config Ceres::ceres)
