@@ -163,6 +163,12 @@ class RunJournal {
     }
     if (!fs::exists(path_)) throw InputError(path_.string(), "", "no journal to resume");
     old_ = results::readJournal(path_.string());
+    // What a replay reads of every evaluation (readJournal checked the types of those present).
+    for (std::size_t k = 0; k < old_.evals.size(); ++k)
+      for (const char* field : {"phase", "iteration", "x"})
+        if (old_.evals[k].value("type", "") == "eval" && !old_.evals[k].contains(field))
+          throw InputError(path_.string(), "line " + std::to_string(k + 2) + ": " + field,
+                           "missing (a damaged or hand-edited journal)");
     const std::string hash = header.value("hash", "");
     if (old_.header.value("hash", "") != hash)
       throw InputError(path_.string(), "hash",
@@ -250,7 +256,7 @@ std::pair<fs::path, std::shared_ptr<const util::DirLock>> openRunDir(const confi
       throw InputError(dir.string(), "--run", "exists and is not a folder");
     util::createDirectories(dir, "--out");
   }
-  auto lock = std::make_shared<const util::DirLock>(dir);
+  auto lock = util::DirLock::acquire(dir);
   if (o.resume) {
     if (!fs::exists(journal, ec))
       throw InputError(journal.string(), "",

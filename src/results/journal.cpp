@@ -36,12 +36,15 @@ void checkRecord(const nlohmann::json& v, const std::string& path, std::size_t l
   };
   if (!v.contains("type") || !v["type"].is_string()) bad("type", "a string");
   if (v["type"].get_ref<const std::string&>() != "eval") return;
-  if (!v.contains("phase") || !v["phase"].is_string()) bad("phase", "a string");
-  if (!v.contains("iteration") || !v["iteration"].is_number_unsigned())
+  // Present fields have their types (a resume also requires phase, iteration and x).
+  if (v.contains("phase") && !v["phase"].is_string()) bad("phase", "a string");
+  if (v.contains("iteration") && !v["iteration"].is_number_unsigned())
     bad("iteration", "a non-negative integer");
-  if (!v.contains("x") || !v["x"].is_array()) bad("x", "an array of numbers");
-  for (const auto& xi : v["x"])
-    if (!xi.is_number()) bad("x", "an array of numbers");
+  if (v.contains("x")) {
+    if (!v["x"].is_array()) bad("x", "an array of numbers");
+    for (const auto& xi : v["x"])
+      if (!xi.is_number()) bad("x", "an array of numbers");
+  }
   // null: a non-finite cost (JSON has no Inf).
   if (!v.contains("cost") || !(v["cost"].is_number() || v["cost"].is_null()))
     bad("cost", "a number");

@@ -9,6 +9,9 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 
 #include "util/error.hpp"
@@ -41,6 +44,21 @@ class DirLock {
       // The pid is only for the message above; the lock itself is what counts.
     }
   }
+  /// The lock of `dir` shared within this process: a second acquire while the first is alive
+  /// returns the same lock (a resume in the process that was interrupted, as the tests do);
+  /// other processes are refused as by the constructor.
+  static std::shared_ptr<const DirLock> acquire(const std::filesystem::path& dir) {
+    static std::mutex m;
+    static std::map<std::string, std::weak_ptr<const DirLock>> held;
+    std::error_code ec;
+    const std::string key = std::filesystem::weakly_canonical(dir, ec).string();
+    const std::lock_guard<std::mutex> g(m);
+    if (auto p = held[key].lock()) return p;
+    auto p = std::make_shared<const DirLock>(dir);
+    held[key] = p;
+    return p;
+  }
+
   DirLock(const DirLock&) = delete;
   DirLock& operator=(const DirLock&) = delete;
   ~DirLock() {
