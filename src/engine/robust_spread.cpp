@@ -7,6 +7,7 @@
 
 #include "engine/batch.hpp"
 #include "engine/uncertainty.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace tras::engine {
@@ -31,11 +32,7 @@ json spreadJson(const Spread& s) {
   return {{"median", s.median}, {"worst", s.worst}, {"min", s.min}, {"mean", s.mean}};
 }
 
-void writeFile(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) throw InputError(p.string(), "", "cannot write the file");
-}
+void writeFile(const fs::path& p, const std::string& text) { util::writeFileAtomic(p, text); }
 
 }  // namespace
 

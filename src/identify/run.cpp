@@ -16,6 +16,7 @@
 #include "results/identification.hpp"
 #include "results/manifest.hpp"
 #include "results/names.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/format.hpp"
 
@@ -41,8 +42,7 @@ std::string thetaUnit(int i) {
 
 void writeFitCsv(const std::string& path, const Series& d, const std::array<double, 4>& w,
                  const std::vector<std::array<double, 4>>& y) {
-  std::ofstream f(path);
-  if (!f) throw InputError(path, "", "cannot write file");
+  std::ostringstream f;
   f << results::kFitTime;
   for (int j = 0; j < 4; ++j)
     if (w[j] > 0)
@@ -58,6 +58,7 @@ void writeFitCsv(const std::string& path, const Series& d, const std::array<doub
     }
     f << "\n";
   }
+  util::writeFileAtomic(path, f.view());
 }
 
 /// One line per time vector that aligning the signals cut (MAT logs with per-structure time).
@@ -100,7 +101,7 @@ void staticFits(const IdentifyConfig& c, const fs::path& dir, const CopyIn& copy
     throw InputError(c.static_paper, "model", "expected the paper's model file (model: paper)");
   const auto& pp = std::get<model::PaperModel<double>>(paper.model).params();
   copyIn(c.static_paper);
-  std::ofstream sc(dir / results::file::kStaticFit);
+  std::ostringstream sc;
   sc << results::csvHeader(results::kStaticFitColumns);
   rec.has_static = true;
   rec.static_degree = c.static_opt.degree;
@@ -149,6 +150,7 @@ void staticFits(const IdentifyConfig& c, const fs::path& dir, const CopyIn& copy
                                                             w.front(), w.back());
     }
   }
+  util::writeFileAtomic(dir / results::file::kStaticFit, sc.view());
   if (c.static_in_model) params.tail = fitted[0], params.main = fitted[1];
   rec.static_s = std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -190,15 +192,16 @@ Data readData(const IdentifyConfig& c, const CopyIn& copyIn, std::vector<std::st
 void writeReplay(const IdentifyConfig& c, const fs::path& dir, const Data& data, Delays delay,
                  const model::IntecoParams<double>& params, const model::State<double>& x0) {
   const Series& rep = data.have_val ? data.val : data.est;
-  std::ofstream f(dir / results::file::kReplayInputs);
+  std::ostringstream f;
   f << results::csvHeader(results::kReplayColumns);
   for (std::size_t k = 0; k < rep.size(); ++k) {
     const auto u = inputAt(rep, static_cast<long>(k), delay);
     f << g(k * rep.Ts, 12) << "," << g17(u[0]) << "," << g17(u[1]) << "\n";
   }
+  util::writeFileAtomic(dir / results::file::kReplayInputs, f.view());
   const double ca = std::cos(x0[3]);
   const char* which = data.have_val ? "validation" : "estimation";
-  std::ofstream s(dir / results::file::kReplay);
+  std::ostringstream s;
   s << "# Replays the " << which
     << " input (each delayed by its identified transport delay) through the identified model\n"
     << "# from the state fitted to the lead-in:\n"
@@ -213,6 +216,7 @@ void writeReplay(const IdentifyConfig& c, const fs::path& dir, const Data& data,
     << ", w_v: " << g17(x0[5]) << "}\ninput:\n"
     << "  u_h: {type: csv, file: replay_inputs.csv, time: t, column: u_h}\n"
     << "  u_v: {type: csv, file: replay_inputs.csv, time: t, column: u_v}\n";
+  util::writeFileAtomic(dir / results::file::kReplay, s.view());
 }
 
 /// The record of a dynamic fit (estimates, delay search, costs).
@@ -271,8 +275,7 @@ double fitFrom(const Series& d, const std::vector<std::array<double, 4>>& y, int
 /// fitted output the measurement and the prediction.
 void writeKStepCsv(const std::string& path, const Series& d, const std::array<double, 4>& w,
                    const KStep& ks) {
-  std::ofstream f(path);
-  if (!f) throw InputError(path, "", "cannot write file");
+  std::ostringstream f;
   f << "horizon_s," << results::kFitTime;
   for (int j = 0; j < 4; ++j)
     if (w[j] > 0)
@@ -287,7 +290,7 @@ void writeKStepCsv(const std::string& path, const Series& d, const std::array<do
           f << "," << g(d.s[kOutputSignals[j]][k], 10) << "," << g(ks.pred[h][i][j], 10);
       f << "\n";
     }
-  if (!f) throw InputError(path, "", "cannot write file (disk full?)");
+  util::writeFileAtomic(path, f.view());
 }
 
 /// The re-fits as an uncertainty file of the written model: free parameters at their fitted
@@ -442,8 +445,7 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
   fs::create_directories(dir / results::file::kInputs);
   std::vector<results::InputFile> inputs;
   const CopyIn copyIn = [&](const std::string& file) {
-    fs::copy_file(file, dir / results::file::kInputs / fs::path(file).filename(),
-                  fs::copy_options::overwrite_existing);
+    util::copyFileAtomic(file, dir / results::file::kInputs / fs::path(file).filename());
     inputs.push_back(results::hashInput("identification input", file));
     inputs.back().copy =
         (fs::path(results::file::kInputs) / fs::path(file).filename()).generic_string();
@@ -463,21 +465,14 @@ std::string runIdentify(const IdentifyConfig& c, const std::string& out_dir, std
   if (c.dynamic) dynamicFit(c, dir, copyIn, rec, params, warnings, log, uncertainty);
   rec.warnings = warnings;
   const std::string model_path = (dir / results::file::kModel).string();
-  {
-    std::ofstream f(model_path);
-    if (!f) throw InputError(model_path, "", "cannot write file");
-    f << config::modelFileYaml(params, "identified by tras identify from " + c.file);
-  }
+  util::writeFileAtomic(
+      model_path, config::modelFileYaml(params, "identified by tras identify from " + c.file));
   // The written file must load with the project's loader (round trip).
   config::loadModelFile(model_path);
   rec.model_file = model_path;
   if (uncertainty) {
     const fs::path up = dir / results::file::kUncertainty;
-    {
-      std::ofstream f(up);
-      f << config::uncertaintyFileYaml(*uncertainty);
-      if (!f) throw InputError(up.string(), "", "cannot write file");
-    }
+    util::writeFileAtomic(up, config::uncertaintyFileYaml(*uncertainty));
     config::loadUncertaintyFile(up.string());  // loads against the model just written
   }
   rec.total_s = std::chrono::duration<double>(Clock::now() - t_all).count();
