@@ -15,3 +15,9 @@ add_executable(tras_bench_engine bench_engine.cpp)
 target_link_libraries(tras_bench_engine PRIVATE benchmark::benchmark tras_engine tras_warnings)
 target_compile_definitions(tras_bench_engine PRIVATE TRAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(tras_bench_engine PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The closed-loop kernel against a straight-line reference loop of the same work (the ratio).
+add_executable(tras_bench_kernel bench_kernel.cpp)
+target_link_libraries(tras_bench_kernel PRIVATE benchmark::benchmark tras_engine tras_warnings)
+target_compile_definitions(tras_bench_kernel PRIVATE TRAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(tras_bench_kernel PRIVATE ${PROJECT_SOURCE_DIR})
