@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 
+#include "engine/shared_designs.hpp"
+
 namespace tras::engine {
 
 std::vector<CandidateScore> evaluateBatch(const std::vector<ControllerSpec>& candidates,
@@ -20,9 +22,11 @@ std::vector<CandidateScore> evaluateBatch(const std::vector<ControllerSpec>& can
   const int cores = tbb::info::default_concurrency();
   tbb::task_arena arena(threads > 0 && threads < cores ? threads : cores);
   arena.execute([&] {
+    // The plane every candidate shares (the fixed plane of a decoupled phase): designed once.
+    const SharedDesigns shared(candidates);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i)
-        ctrl[i] = designCandidate(candidates[i], &failure[i]);
+        ctrl[i] = designCandidate(candidates[i], &failure[i], &shared);
     });
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n * s), [&](const auto& r) {
       for (std::size_t k = r.begin(); k != r.end(); ++k) {

@@ -85,13 +85,14 @@ CampaignContext prepareContext(const config::CampaignFile& c) {
   return ctx;
 }
 
-std::optional<AnyController> designCandidate(const ControllerSpec& c, std::string* failure) {
+std::optional<AnyController> designCandidate(const ControllerSpec& c, std::string* failure,
+                                             const SharedDesigns* shared) {
   try {
     if (c.kind == ControllerSpec::Kind::Ccpidc && !c.ccpidc.valid()) {
       if (failure) *failure = "invalid CCPIDC gains (non-finite, tf < 0 or Ts*Kb >= 2)";
       return std::nullopt;
     }
-    return buildController(c).controller;
+    return buildController(c, false, shared).controller;
   } catch (const BuildError& e) {
     if (failure) *failure = e.key() + ": " + e.what();
   } catch (const std::exception& e) {

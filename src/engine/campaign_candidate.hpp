@@ -66,8 +66,10 @@ struct CandidateScore {
   double cost = 0;  ///< aggregated, finite
 };
 
-/// Design stage: the controller, or nullopt with the reason in `failure`.
-std::optional<AnyController> designCandidate(const ControllerSpec& c, std::string* failure);
+/// Design stage: the controller, or nullopt with the reason in `failure`; planes in `shared`
+/// are taken from there (the same controller).
+std::optional<AnyController> designCandidate(const ControllerSpec& c, std::string* failure,
+                                             const SharedDesigns* shared = nullptr);
 /// Run stage on one scenario.
 ScenarioScore scoreScenario(const PreparedScenario& s, const AnyController& controller,
                             const config::Objective& o, Phase phase);

@@ -1,6 +1,7 @@
 #include "engine/controller.hpp"
 
 #include "control/design_error.hpp"
+#include "engine/shared_designs.hpp"
 #include "util/error.hpp"
 
 namespace tras::engine {
@@ -57,10 +58,16 @@ void buildCoupled(const ControllerSpec& s, BuiltController& out, bool with_block
   }
 }
 
-void buildDecoupled(const ControllerSpec& s, BuiltController& out, bool with_blocks) {
+void buildDecoupled(const ControllerSpec& s, BuiltController& out, bool with_blocks,
+                    const SharedDesigns* shared) {
   if (s.planes.size() != 2)
     throw BuildError("design", "expected a horizontal and a vertical plane");
-  for (const PlaneSpec& p : s.planes) {
+  for (std::size_t j = 0; j < s.planes.size(); ++j) {
+    const PlaneSpec& p = s.planes[j];
+    if (const control::PlaneDesign* d = shared ? shared->plane(s, j) : nullptr) {
+      out.designs.push_back(*d);
+      continue;
+    }
     try {
       out.designs.push_back(control::designPlane(p.design));
     } catch (const control::DesignError& e) {
@@ -90,13 +97,14 @@ void buildDecoupled(const ControllerSpec& s, BuiltController& out, bool with_blo
 
 }  // namespace
 
-BuiltController buildController(const ControllerSpec& s, bool with_blocks) {
+BuiltController buildController(const ControllerSpec& s, bool with_blocks,
+                                const SharedDesigns* shared) {
   BuiltController out{sim::CcpidcController(s.ccpidc), {}, std::nullopt, {}};
   if (s.kind == ControllerSpec::Kind::Ccpidc) return out;
   if (s.coupled)
     buildCoupled(s, out, with_blocks);
   else
-    buildDecoupled(s, out, with_blocks);
+    buildDecoupled(s, out, with_blocks, shared);
   return out;
 }
 

@@ -24,6 +24,8 @@ using AnyController =
                  sim::DecoupledDilqrc<2, 2>, sim::CoupledDilqrc<2>, sim::CoupledDilqrc<4>,
                  sim::CcpidcController>;
 
+class SharedDesigns;
+
 struct BuiltController {
   AnyController controller;
   std::vector<control::PlaneDesign> designs;      ///< DILQRC: horizontal, vertical; else empty
@@ -43,8 +45,10 @@ class BuildError : public std::runtime_error {
   std::string key_;
 };
 
-/// Designs and builds; throws BuildError. The CCPIDC gains are taken as they are.
-BuiltController buildController(const ControllerSpec& s, bool with_blocks = false);
+/// Designs and builds; throws BuildError. The CCPIDC gains are taken as they are. A plane
+/// `shared` holds (engine/shared_designs.hpp) is copied from there instead of designed again.
+BuiltController buildController(const ControllerSpec& s, bool with_blocks = false,
+                                const SharedDesigns* shared = nullptr);
 /// Same for a controller file; a BuildError becomes an InputError naming the design file and
 /// the plane (or the controller file for an unsupported shape).
 BuiltController buildController(const config::ControllerFile& c, bool with_blocks = false);

@@ -50,10 +50,32 @@ class Characteristic {
     return c;
   }
 
+  /// Control and thrust at one speed.
+  struct Values {
+    T control, thrust;
+  };
+
   /// H^-1(w): the control that holds speed w in steady state.
-  T control(const T& w) const { return eval(w, control_, control_slope_); }
+  T control(const T& w) const { return both(w).control; }
   /// F(w): thrust in N at speed w.
-  T thrust(const T& w) const { return eval(w, thrust_, thrust_slope_); }
+  T thrust(const T& w) const { return both(w).thrust; }
+  /// Both at once (the models' hot path): the table segment, or the polynomial's clamped
+  /// argument, is found once for the two; the same values as control() and thrust().
+  TRAS_ALWAYS_INLINE Values both(const T& w) const {
+    const double wv = valueOf(w);
+    if (kind_ == Kind::Table) {
+      // Segment containing w; the first/last segment extends beyond the ends (linear
+      // extrapolation). At a breakpoint the right-hand segment (and slope) is used.
+      const auto i = static_cast<std::size_t>(segment(wv));
+      const T dw = w - speed_[i];
+      return {control_[i] + dw * control_slope_[i], thrust_[i] + dw * thrust_slope_[i]};
+    }
+    // Clamped polynomials. Outside the range the value is held (zero slope).
+    T x = w;
+    if (wv < speed_min_) x = T(speed_min_);
+    if (wv > speed_max_) x = T(speed_max_);
+    return {horner(control_, x), horner(thrust_, x)};
+  }
 
   Kind kind() const { return kind_; }
   /// Rotor speed bounds (rpm): +-inf for tables (they extrapolate), the clamp range otherwise.
@@ -107,7 +129,7 @@ class Characteristic {
   /// first/last segment extend beyond the ends; at a breakpoint the right-hand one): the same
   /// index as std::upper_bound - 1, found from a bucket guess and a short walk, without the
   /// binary search's unpredictable branches (the hot path of every simulation step).
-  std::ptrdiff_t segment(double wv) const {
+  TRAS_ALWAYS_INLINE std::ptrdiff_t segment(double wv) const {
     const std::ptrdiff_t last = static_cast<std::ptrdiff_t>(speed_.size()) - 2;
     if (std::isnan(wv)) return last;        // as upper_bound (the value is NaN anyway)
     if (!(wv >= speed_.front())) return 0;  // below the table
@@ -121,21 +143,39 @@ class Characteristic {
     return i;
   }
 
-  T eval(const T& w, const std::vector<T>& data, const std::vector<T>& slope) const {
-    const double wv = valueOf(w);
-    if (kind_ == Kind::Table) {
-      // Segment containing w; the first/last segment extends beyond the ends (linear
-      // extrapolation). At a breakpoint the right-hand segment (and slope) is used.
-      const auto i = static_cast<std::size_t>(segment(wv));
-      return data[i] + (w - speed_[i]) * slope[i];
-    }
-    // Clamped polynomial, Horner's scheme. Outside the range the value is held (zero slope).
-    T x = w;
-    if (wv < speed_min_) x = T(speed_min_);
-    if (wv > speed_max_) x = T(speed_max_);
-    T acc = data.empty() ? T(0) : data.front();
-    for (std::size_t k = 1; k < data.size(); ++k) acc = acc * x + data[k];
+  /// Horner's scheme, coefficients highest power first; unrolled for up to 8 coefficients.
+  template <std::size_t N>
+  TRAS_ALWAYS_INLINE static T hornerFixed(const T* c, const T& x) {
+    T acc = c[0];
+    for (std::size_t k = 1; k < N; ++k) acc = acc * x + c[k];  // a constant trip count: unrolled
     return acc;
+  }
+  TRAS_ALWAYS_INLINE static T horner(const std::vector<T>& c, const T& x) {
+    switch (c.size()) {
+      case 0:
+        return T(0);
+      case 1:
+        return c[0];
+      case 2:
+        return hornerFixed<2>(c.data(), x);
+      case 3:
+        return hornerFixed<3>(c.data(), x);
+      case 4:
+        return hornerFixed<4>(c.data(), x);
+      case 5:
+        return hornerFixed<5>(c.data(), x);
+      case 6:
+        return hornerFixed<6>(c.data(), x);
+      case 7:
+        return hornerFixed<7>(c.data(), x);
+      case 8:
+        return hornerFixed<8>(c.data(), x);
+      default: {
+        T acc = c.front();
+        for (std::size_t k = 1; k < c.size(); ++k) acc = acc * x + c[k];
+        return acc;
+      }
+    }
   }
 
   Kind kind_ = Kind::Table;

@@ -62,16 +62,16 @@ class IntecoModel {
     const T Om_h = x[kMomentumH] / J_h;
     const T Om_v = x[kMomentumV] / p_.J_v;
     const T w_h = x[kRotorH], w_v = x[kRotorV];
+    const auto ch = p_.tail.both(w_h), cv = p_.main.both(w_v);
     State<T> dx;
     dx[kAlphaH] = Om_h;
-    dx[kMomentumH] =
-        (p_.l_t * p_.tail.thrust(w_h) + p_.c_vh * u[1] - p_.a_h * abs(w_h) * Om_h) * ca -
-        p_.k_fh * Om_h - p_.k_spring * x[kAlphaH];
-    dx[kRotorH] = (u[0] - p_.tail.control(w_h)) * p_.inv_I_h;
+    dx[kMomentumH] = (p_.l_t * ch.thrust + p_.c_vh * u[1] - p_.a_h * abs(w_h) * Om_h) * ca -
+                     p_.k_fh * Om_h - p_.k_spring * x[kAlphaH];
+    dx[kRotorH] = (u[0] - ch.control) * p_.inv_I_h;
     dx[kAlphaV] = Om_v;
-    dx[kMomentumV] = p_.l_m * p_.main.thrust(w_v) + p_.k_hv * u[0] - (p_.g_c * ca + p_.g_s * sa) -
+    dx[kMomentumV] = p_.l_m * cv.thrust + p_.k_hv * u[0] - (p_.g_c * ca + p_.g_s * sa) -
                      p_.k_c * Om_h * Om_h * sa * ca - p_.k_fv * Om_v - p_.a_v * abs(w_v) * Om_v;
-    dx[kRotorV] = (u[1] - p_.main.control(w_v)) * p_.inv_I_v;
+    dx[kRotorV] = (u[1] - cv.control) * p_.inv_I_v;
     gate(x, dx);
     return dx;
   }

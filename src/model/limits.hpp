@@ -8,8 +8,8 @@ namespace tras::model {
 
 /// Gates the angle (and, for an inelastic stop, the momentum) derivative at an end stop.
 template <class T>
-inline void gateEndStop(const T& angle, const T& momentum, T& d_angle, T& d_momentum, double lo,
-                        double hi, EndStop mode) {
+TRAS_ALWAYS_INLINE void gateEndStop(const T& angle, const T& momentum, T& d_angle, T& d_momentum,
+                                    double lo, double hi, EndStop mode) {
   const double a = valueOf(angle);
   const bool at_hi = a >= hi, at_lo = a <= lo;
   if ((at_hi && valueOf(d_angle) > 0) || (at_lo && valueOf(d_angle) < 0)) d_angle = T(0);
@@ -23,7 +23,7 @@ inline void gateEndStop(const T& angle, const T& momentum, T& d_angle, T& d_mome
 /// Returns true when the angle is at a stop. Decided on the value part; on a Jet the clamped
 /// entries become constants (value set, derivative part zero).
 template <class T>
-inline bool projectEndStop(T& angle, T& momentum, double lo, double hi, EndStop mode) {
+TRAS_ALWAYS_INLINE bool projectEndStop(T& angle, T& momentum, double lo, double hi, EndStop mode) {
   if (valueOf(angle) >= hi) {
     angle = T(hi);
     if (mode == EndStop::Inelastic && valueOf(momentum) > 0) momentum = T(0);
@@ -39,14 +39,14 @@ inline bool projectEndStop(T& angle, T& momentum, double lo, double hi, EndStop 
 
 /// Holds a rotor state at its bound: no outward derivative there.
 template <class T>
-inline void gateRotor(const T& state, T& d_state, double lo, double hi) {
+TRAS_ALWAYS_INLINE void gateRotor(const T& state, T& d_state, double lo, double hi) {
   const double s = valueOf(state);
   if ((s >= hi && valueOf(d_state) > 0) || (s <= lo && valueOf(d_state) < 0)) d_state = T(0);
 }
 
 /// Clamps a rotor state to [lo, hi]; returns true when it is at a bound.
 template <class T>
-inline bool projectRotor(T& state, double lo, double hi) {
+TRAS_ALWAYS_INLINE bool projectRotor(T& state, double lo, double hi) {
   if (valueOf(state) >= hi) {
     state = T(hi);
     return true;
@@ -65,7 +65,8 @@ struct RotorBounds {
 
 /// Both planes' gates (end stops and rotor bounds) on a derivative.
 template <class T>
-inline void gatePlanes(const State<T>& x, State<T>& dx, const Limits& L, const RotorBounds& r) {
+TRAS_ALWAYS_INLINE void gatePlanes(const State<T>& x, State<T>& dx, const Limits& L,
+                                   const RotorBounds& r) {
   gateEndStop(x[kAlphaH], x[kMomentumH], dx[kAlphaH], dx[kMomentumH], L.alpha_h_min, L.alpha_h_max,
               L.end_stop);
   gateEndStop(x[kAlphaV], x[kMomentumV], dx[kAlphaV], dx[kMomentumV], L.alpha_v_min, L.alpha_v_max,
@@ -76,7 +77,7 @@ inline void gatePlanes(const State<T>& x, State<T>& dx, const Limits& L, const R
 
 /// Both planes' projections after a step; returns the active LimitFlag bits.
 template <class T>
-inline unsigned projectPlanes(State<T>& x, const Limits& L, const RotorBounds& r) {
+TRAS_ALWAYS_INLINE unsigned projectPlanes(State<T>& x, const Limits& L, const RotorBounds& r) {
   unsigned f = kNoLimit;
   if (projectEndStop(x[kAlphaH], x[kMomentumH], L.alpha_h_min, L.alpha_h_max, L.end_stop))
     f |= kStopH;

@@ -41,28 +41,37 @@ class PaperModel {
   using Scalar = T;
   static constexpr const char* kName = "paper";
 
-  PaperModel() = default;
-  explicit PaperModel(PaperParams<T> p) : p_(std::move(p)) {}
+  PaperModel() : PaperModel(PaperParams<T>{}) {}
+  explicit PaperModel(PaperParams<T> p) : p_(std::move(p)) {
+    kh_Jh_ = p_.k_h / p_.J_h, a1_Jh_ = p_.a1 / p_.J_h;
+    kv_Jv_ = p_.k_v / p_.J_v, a2_Jv_ = p_.a2 / p_.J_v;
+    A1_B1_ = p_.A1 - p_.B1, gC1_ = p_.g * p_.C1;
+    const double Ih = valueOf(p_.I_h), Iv = valueOf(p_.I_v);
+    bounds_ = {Ih * p_.tail.speedMin(), Ih * p_.tail.speedMax(), Iv * p_.main.speedMin(),
+               Iv * p_.main.speedMax()};
+  }
 
   /// dx/dt at (x, u) (corrections D1-D5 applied), with end-stop and rotor-bound gates.
+  /// The constant ratios (k_h / J_h, ...) are computed once in the constructor, the same values.
   State<T> derivative(const State<T>& x, const Input<T>& u) const {
     using std::abs;
     using std::cos;
     using std::sin;
     const T w_h = x[kRotorH] / p_.I_h;  // D1/D2: the polynomials take the speed x/I
     const T w_v = x[kRotorV] / p_.I_v;
+    const auto ch = p_.tail.both(w_h), cv = p_.main.both(w_v);
     State<T> dx;
     dx[kAlphaH] = x[kMomentumH] / p_.J_h;
     // D3: the a1 term damps (sign corrected).
-    dx[kMomentumH] = p_.l_t * p_.tail.thrust(w_h) - (p_.k_h / p_.J_h) * x[kMomentumH] -
-                     (p_.a1 / p_.J_h) * x[kMomentumH] * abs(w_h);
-    dx[kRotorH] = u[0] - p_.tail.control(w_h);
+    dx[kMomentumH] =
+        p_.l_t * ch.thrust - kh_Jh_ * x[kMomentumH] - a1_Jh_ * x[kMomentumH] * abs(w_h);
+    dx[kRotorH] = u[0] - ch.control;
     dx[kAlphaV] = x[kMomentumV] / p_.J_v;
     // D4/D4b: restoring gravity -(A1-B1) cos x4 - g C1 sin x4; D5: no spurious k_v on a2.
-    dx[kMomentumV] = p_.l_m * p_.main.thrust(w_v) - (p_.k_v / p_.J_v) * x[kMomentumV] -
-                     (p_.a2 / p_.J_v) * x[kMomentumV] * abs(w_v) -
-                     (p_.A1 - p_.B1) * cos(x[kAlphaV]) - p_.g * p_.C1 * sin(x[kAlphaV]);
-    dx[kRotorV] = u[1] - p_.main.control(w_v);
+    dx[kMomentumV] = p_.l_m * cv.thrust - kv_Jv_ * x[kMomentumV] -
+                     a2_Jv_ * x[kMomentumV] * abs(w_v) - A1_B1_ * cos(x[kAlphaV]) -
+                     gC1_ * sin(x[kAlphaV]);
+    dx[kRotorV] = u[1] - cv.control;
     gate(x, dx);
     return dx;
   }
@@ -86,8 +95,8 @@ class PaperModel {
   /// Enforces end stops and the rotor bounds (the monotone range of the paper's u(w), D8).
   unsigned project(State<T>& x) const { return projectPlanes(x, p_.limits, rotorBounds()); }
 
+  /// The parameters (read-only: the model keeps values derived from them).
   const PaperParams<T>& params() const { return p_; }
-  PaperParams<T>& params() { return p_; }
 
   template <class U>
   PaperModel<U> cast() const {
@@ -95,15 +104,13 @@ class PaperModel {
   }
 
  private:
-  // The rotor state is I w, so the speed bounds scale by I.
-  RotorBounds rotorBounds() const {
-    const double Ih = valueOf(p_.I_h), Iv = valueOf(p_.I_v);
-    return {Ih * p_.tail.speedMin(), Ih * p_.tail.speedMax(), Iv * p_.main.speedMin(),
-            Iv * p_.main.speedMax()};
-  }
-  void gate(const State<T>& x, State<T>& dx) const { gatePlanes(x, dx, p_.limits, rotorBounds()); }
+  // The rotor state is I w, so the speed bounds scale by I (bounds_).
+  RotorBounds rotorBounds() const { return bounds_; }
+  void gate(const State<T>& x, State<T>& dx) const { gatePlanes(x, dx, p_.limits, bounds_); }
 
   PaperParams<T> p_;
+  T kh_Jh_, a1_Jh_, kv_Jv_, a2_Jv_, A1_B1_, gC1_;  ///< derived from p_ once
+  RotorBounds bounds_;
 };
 
 }  // namespace tras::model

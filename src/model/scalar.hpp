@@ -4,6 +4,14 @@
 #include <cmath>
 #include <type_traits>
 
+/// Forces inlining of the small hot-path helpers (characteristics, gates) into the models'
+/// derivatives, which the compiler otherwise keeps out of line.
+#if defined(__GNUC__) || defined(__clang__)
+#define TRAS_ALWAYS_INLINE [[gnu::always_inline]] inline
+#else
+#define TRAS_ALWAYS_INLINE inline
+#endif
+
 namespace tras::model {
 
 /// The plain value of a scalar: identity for arithmetic types.

@@ -80,10 +80,20 @@ void runClosedLoop(const Model& m, Stepper& stepper, Controller& ctrl, const Clo
     tr.y_meas.reserve(n), tr.x.reserve(n), tr.u_plant.reserve(n), tr.est.reserve(n);
     tr.flags.reserve(n);
   }
-  // Delay line of saturated commands (fixed capacity, allocated before the loop).
-  const int d = o.delay_samples > 0 ? o.delay_samples : 0;
-  std::vector<model::Input<double>> line(static_cast<std::size_t>(d) + 1,
-                                         model::Input<double>::Zero());
+  // Delay line of saturated commands, d + 1 long: on the stack up to kInlineDelay samples,
+  // else allocated once before the loop; none without a delay.
+  const std::size_t d = o.delay_samples > 0 ? static_cast<std::size_t>(o.delay_samples) : 0;
+  const std::size_t len = d + 1;
+  constexpr std::size_t kInlineDelay = 16;
+  std::array<model::Input<double>, kInlineDelay> small;
+  std::vector<model::Input<double>> big;
+  model::Input<double>* line = small.data();
+  if (len > kInlineDelay) {
+    big.assign(len, model::Input<double>::Zero());
+    line = big.data();
+  } else {
+    for (std::size_t i = 0; i < len; ++i) small[i].setZero();
+  }
   model::State<double> x = x0;
   unsigned flags = m.project(x);
   for (std::size_t k = 0; k < n; ++k) {
@@ -96,10 +106,11 @@ void runClosedLoop(const Model& m, Stepper& stepper, Controller& ctrl, const Clo
     ym[3] = detail::quantise(y[3], o.rpm_quantum);
     const Command c = ctrl.step(ym, in.r_h[k], in.r_v[k]);
     // Ring buffer of d + 1 commands: the one written d samples ago is applied now.
-    line[k % line.size()] = c.u_sat;
-    model::Input<double> up = model::Input<double>::Zero();
-    if (k >= static_cast<std::size_t>(d))
-      up = line[(k - static_cast<std::size_t>(d)) % line.size()];
+    model::Input<double> up = c.u_sat;
+    if (d > 0) {
+      line[k % len] = c.u_sat;
+      up = k >= d ? line[(k - d) % len] : model::Input<double>::Zero();
+    }
     for (int j = 0; j < 2; ++j)
       up[j] = std::fmin(std::fmax(up[j] + in.d_in[k][j], o.u_min[j]), o.u_max[j]);
     tr.t.push_back(static_cast<double>(k) * o.Ts);
@@ -114,8 +125,9 @@ void runClosedLoop(const Model& m, Stepper& stepper, Controller& ctrl, const Clo
       tr.est.push_back(ctrl.estimates());
       tr.flags.push_back(flags);
     }
-    for (int b = 0; b < 4; ++b)
-      if (flags & (1u << b)) ++tr.samples_at_limit[b];
+    if (flags)
+      for (int b = 0; b < 4; ++b)
+        if (flags & (1u << b)) ++tr.samples_at_limit[b];
     if (k + 1 == n) break;
     flags = stepper.advance(x, up, o.Ts);
     const double tk = static_cast<double>(k + 1) * o.Ts;
