@@ -341,7 +341,10 @@ void setParameterValue(AnyModel& m, const std::string& key, double value) {
   if (auto* pm = std::get_if<model::PaperModel<double>>(&m)) {
     for (const auto& b : paperBindings())
       if (key == b.info.key) {
-        pm->params().*(b.member) = value;
+        // Rebuilt: the paper model keeps values derived from its parameters.
+        model::PaperParams<double> p = pm->params();
+        p.*(b.member) = value;
+        *pm = model::PaperModel<double>(p);
         return;
       }
   } else {

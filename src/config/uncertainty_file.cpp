@@ -229,7 +229,13 @@ AnyModel sampledModel(const AnyModel& nominal, const UncertaintyFile& u,
       throw InputError(u.model_path, r == 0 ? "tail.speed_scale" : "main.speed_scale",
                        "expected a speed scale > 0, got " + util::messageNumber(scale[r]));
     if (scale[r] == 1.0 && offset[r] == 0.0) continue;
-    std::visit([&](auto& mod) { applyMap(mod.params(), kMaps[2 * r], scale[r], offset[r]); }, m);
+    std::visit(
+        [&](auto& mod) {
+          auto p = mod.params();  // rebuilt: a model may keep values derived from its parameters
+          applyMap(p, kMaps[2 * r], scale[r], offset[r]);
+          mod = std::decay_t<decltype(mod)>(p);
+        },
+        m);
   }
   return m;
 }

@@ -134,13 +134,14 @@ CampaignContext prepareContext(const config::CampaignFile& c) {
   return ctx;
 }
 
-std::optional<AnyController> designCandidate(const ControllerSpec& c, std::string* failure) {
+std::optional<AnyController> designCandidate(const ControllerSpec& c, std::string* failure,
+                                             const SharedDesigns* shared) {
   try {
     if (c.kind == ControllerSpec::Kind::Ccpidc && !c.ccpidc.valid()) {
       if (failure) *failure = "invalid CCPIDC gains (non-finite, tf < 0 or Ts*Kb >= 2)";
       return std::nullopt;
     }
-    return buildController(c).controller;
+    return buildController(c, false, shared).controller;
   } catch (const BuildError& e) {
     if (failure) *failure = e.key() + ": " + e.what();
   } catch (const std::exception& e) {
@@ -153,8 +154,8 @@ std::optional<AnyController> designCandidate(const ControllerSpec& c, std::strin
 
 std::optional<AnyController> designCandidate(const ControllerSpec& c, const CampaignContext& ctx,
                                              Phase phase, std::string* failure,
-                                             RequirementScore* loops) {
-  if (!ctx.requirements.loops()) return designCandidate(c, failure);
+                                             RequirementScore* loops, const SharedDesigns* shared) {
+  if (!ctx.requirements.loops()) return designCandidate(c, failure, shared);
   if (loops) *loops = uncheckable(ctx.requirements);
   try {
     if (c.kind == ControllerSpec::Kind::Ccpidc) {
@@ -166,7 +167,7 @@ std::optional<AnyController> designCandidate(const ControllerSpec& c, const Camp
         }
       return ctrl;
     }
-    BuiltController b = buildController(c);
+    BuiltController b = buildController(c, false, shared);
     if (loops) {
       const std::string plane = phase == Phase::Joint ? "" : phaseName(phase);
       *loops = loopScore(analyzeSampledLoops(b, plane), ctx.requirements, plane);

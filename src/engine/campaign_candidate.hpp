@@ -83,12 +83,15 @@ struct CandidateScore {
   std::vector<double> model_costs;  ///< robust: the cost on each sampled model
 };
 
-/// Design stage: the controller, or nullopt with the reason in `failure`.
-std::optional<AnyController> designCandidate(const ControllerSpec& c, std::string* failure);
+/// Design stage: the controller, or nullopt with the reason in `failure`; planes in `shared`
+/// are taken from there (the same controller).
+std::optional<AnyController> designCandidate(const ControllerSpec& c, std::string* failure,
+                                             const SharedDesigns* shared = nullptr);
 /// Design stage with the loop requirements of ctx (checked on the phase's loops) in `loops`.
 std::optional<AnyController> designCandidate(const ControllerSpec& c, const CampaignContext& ctx,
                                              Phase phase, std::string* failure,
-                                             RequirementScore* loops);
+                                             RequirementScore* loops,
+                                             const SharedDesigns* shared = nullptr);
 /// Run stage on one scenario (`req`: step requirements to check, or null).
 ScenarioScore scoreScenario(const PreparedScenario& s, const AnyController& controller,
                             const config::Objective& o, Phase phase,
