@@ -17,6 +17,7 @@
 #include "results/manifest.hpp"
 #include "results/names.hpp"
 #include "results/tables.hpp"
+#include "results/verdict.hpp"
 #include "util/error.hpp"
 #include "util/names.hpp"
 
@@ -39,7 +40,13 @@ AssessedRun runOne(const config::Scenario& s, const std::string& stem, const Ent
   const Evaluation ev = evaluate(s, bc.controller, /*record_full=*/true);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   writeClosedLoopRun(dir, s, e.controller, ev, wall);
-  return {stem, e.label, ev.horizontal, ev.vertical, ev.failed, ev.failure};
+  return {stem,
+          e.label,
+          ev.horizontal,
+          ev.vertical,
+          ev.failed,
+          ev.failure,
+          {results::standingStillIae(ev.trace, 0), results::standingStillIae(ev.trace, 1)}};
 }
 
 double metricOf(const metrics::PlaneMetrics& m, const std::string& k) {
@@ -79,7 +86,11 @@ results::MetricTable table(const std::string& title, const std::string& stem,
     }
     for (int p = 0; p < 2; ++p) {
       const metrics::PlaneMetrics& m = p == 0 ? r->horizontal : r->vertical;
-      results::MetricRow row{e.label, results::kPlaneNames[p], r->failed, !m.settled, {}, {}};
+      results::MetricRow row;
+      row.controller = e.label, row.plane = results::kPlaneNames[p];
+      row.failed = r->failed, row.unsettled = !m.settled, row.failure = r->failure;
+      const results::PlaneVerdict v = results::planeVerdict(m, r->still_iae[p]);
+      row.sat_fraction = v.sat_fraction, row.tracking_ratio = v.tracking_ratio;
       for (const auto& k : keys) {
         row.ours.push_back(metricOf(m, k));
         row.paper.push_back(pv ? paperOf((*pv)[p], k) : std::nan(""));

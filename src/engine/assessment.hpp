@@ -10,6 +10,7 @@
 //                                         simulated | paper, hardware)
 //   tables.md                             rendered from that data (also one level up: the
 //                                         latest run's); the manifest gains part "assessment"
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -30,6 +31,7 @@ struct AssessedRun {
   metrics::PlaneMetrics horizontal, vertical;
   bool failed = false;
   std::string failure;
+  std::array<double, 2> still_iae{0, 0};  ///< IAE of an output that never moved (results/verdict)
 };
 
 struct AssessmentResult {

@@ -8,6 +8,7 @@
 #include "report/paper.hpp"
 #include "results/names.hpp"
 #include "results/open_loop_run.hpp"
+#include "results/verdict.hpp"
 
 namespace tras::report {
 namespace {
@@ -128,22 +129,43 @@ std::string controllerKind(const ClosedRun& r) {
   return r.record ? r.record->controller_kind : "";
 }
 
+std::string notAResult(const ClosedRun& r, int p) {
+  if (!r.record) return "";
+  if (r.record->failed) return "the run failed (" + r.record->failure + ")";
+  const metrics::PlaneMetrics* m = planeOf(r, p);
+  return m ? results::verdictText(results::planeVerdict(*m, r.record->still_iae[p])) : "";
+}
+
 void metricsTable(Ctx& c, const std::vector<ClosedRun>& runs, const std::string& caption) {
   std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> marked;
   for (const auto& r : runs)
     for (int p = 0; p < 2; ++p) {
       const metrics::PlaneMetrics* m = planeOf(r, p);
       if (!m) continue;
-      rows.push_back({r.label, planeName(p), fmt(m->rise_time),
-                      fmt(m->settling_time) + (m->settled ? "" : " *"), fmt(m->overshoot),
-                      fmt(m->iae), fmt(m->ise, "%.3f"), fmt(m->itae), fmt(m->iac), fmt(m->tv),
-                      fmt(m->u_max, "%.3f"), fmt(100 * m->sat_fraction, "%.1f")});
+      const std::string why = notAResult(r, p);
+      // A row that is no result: marked, its numbers in parentheses, explained below.
+      auto v = [&](const std::string& x) { return why.empty() ? x : "(" + x + ")"; };
+      rows.push_back({r.label + (why.empty() ? "" : " (NOT A RESULT)"), planeName(p),
+                      v(fmt(m->rise_time)), v(fmt(m->settling_time) + (m->settled ? "" : " *")),
+                      v(fmt(m->overshoot)), v(fmt(m->iae)), v(fmt(m->ise, "%.3f")), v(fmt(m->itae)),
+                      v(fmt(m->iac)), v(fmt(m->tv)), v(fmt(m->u_max, "%.3f")),
+                      v(fmt(100 * m->sat_fraction, "%.1f"))});
+      if (!why.empty() && !r.record->failed)
+        marked.push_back(r.label + ", " + planeName(p) + ": " + why);
     }
   if (rows.empty()) return;
   c.doc.table({"run", "plane", "RT [s]", "ST [s]", "OV [%]", "IAE", "ISE", "ITAE", "IAC", "TV",
                "max abs u", "saturated [%]"},
               rows, caption);
   c.doc.paragraph(legend(runs));
+  if (!marked.empty())
+    c.doc.paragraph(
+        "Rows marked NOT A RESULT (numbers in parentheses) describe a loop that did not work: "
+        "the run failed, its control was saturated more than half of the run, or it tracked its "
+        "reference no better than an output that never moved (IAE at least that of standing "
+        "still).");
+  for (const auto& w : marked) c.note("NOT A RESULT: " + w);
   for (const auto& r : runs)
     if (r.record && r.record->failed)
       c.note(r.label + ": the run FAILED (" + r.record->failure + ", penalty " +
@@ -169,7 +191,10 @@ void paperComparison(Ctx& c, const std::vector<ClosedRun>& runs, const std::stri
         const double paper = p == 0 ? row.horizontal : row.vertical;
         const std::string d =
             std::isfinite(ours) && paper != 0 ? fmt(100 * (ours - paper) / paper, "%+.0f") : "";
-        rows.push_back({planeName(p), metricLabel(row.metric), fmt(ours), fmt(paper), d});
+        const bool no_result = !notAResult(r, p).empty();
+        rows.push_back({planeName(p) + (no_result ? std::string(" (NOT A RESULT)") : ""),
+                        metricLabel(row.metric), no_result ? "(" + fmt(ours) + ")" : fmt(ours),
+                        fmt(paper), no_result ? "" : d});
       }
     c.doc.table({"plane", "metric", "this run", "paper", "difference [%]"}, rows,
                 r.label + " vs the paper's " + (kind == "dilqrc" ? "DILQRC" : "CCPIDC") + " (" +

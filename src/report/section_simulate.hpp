@@ -22,6 +22,9 @@ struct ClosedRun {
 ClosedRun loadClosed(Ctx& c, const fs::path& dir, const std::string& label);
 /// "dilqrc" | "ccpidc" | "" (unknown).
 std::string controllerKind(const ClosedRun& r);
+/// Why plane p of a run is no result (failed, saturated most of the run, not tracking; see
+/// results/verdict.hpp); "" for a result.
+std::string notAResult(const ClosedRun& r, int p);
 void metricsTable(Ctx& c, const std::vector<ClosedRun>& runs, const std::string& caption);
 void paperComparison(Ctx& c, const std::vector<ClosedRun>& runs, const std::string& stem);
 bool anyTraces(const std::vector<ClosedRun>& runs);

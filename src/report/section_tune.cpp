@@ -178,6 +178,7 @@ void tablesSection(Ctx& c, const results::AssessmentTables& t) {
   for (const auto& x : results::textTables(t)) {
     c.doc.heading(4, x.title);
     c.doc.table(x.header, x.rows);
+    for (const auto& n : x.notes) c.doc.paragraph(n);
   }
 }
 
@@ -213,7 +214,9 @@ void observerSection(Ctx& c, const fs::path& odir, int level) {
   int i = 0;
   for (const auto& r : runs) {
     if (!r.traces) continue;
-    Panel p = makePanel("(" + std::string(1, letters[i % 8]) + ") " + r.label + " observer poles",
+    const std::string why = notAResult(r, 1);
+    Panel p = makePanel("(" + std::string(1, letters[i % 8]) + ") " + r.label + " observer poles" +
+                            (why.empty() ? "" : " - NOT A RESULT (the loop failed, see the table)"),
                         kTime, angleLabel(1));
     const auto t = r.traces->numbers("t");
     if (r.traces->has("r_v"))

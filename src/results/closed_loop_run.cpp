@@ -5,6 +5,7 @@
 
 #include "results/json_util.hpp"
 #include "results/names.hpp"
+#include "results/verdict.hpp"
 #include "util/error.hpp"
 
 namespace tras::results {
@@ -113,6 +114,8 @@ void writeClosedLoopRun(const fs::path& dir, const ClosedLoopRecord& r,
   j["settling_convention"] = r.settling_measured_final ? "measured_final" : "reference";
   j["horizontal"] = metricsJson(r.horizontal);
   j["vertical"] = metricsJson(r.vertical);
+  j["horizontal"]["iae_standing_still"] = standingStillIae(tr, 0);
+  j["vertical"]["iae_standing_still"] = standingStillIae(tr, 1);
   j["wall_time_s"] = r.wall_time_s;
   writeJsonFile(dir / file::kMetricsJson, j);
   writeMetricsCsv(dir / file::kMetricsCsv, r);
@@ -143,6 +146,10 @@ ClosedLoopRecord readClosedLoopRecord(const fs::path& dir) {
   }
   r.horizontal = planeFrom(j.value("horizontal", json()), f, "horizontal");
   r.vertical = planeFrom(j.value("vertical", json()), f, "vertical");
+  for (int p = 0; p < 2; ++p) {
+    const json& pj = j.at(kPlaneNames[p]);
+    if (pj.contains("iae_standing_still")) r.still_iae[p] = number(pj, "iae_standing_still");
+  }
   return r;
 }
 

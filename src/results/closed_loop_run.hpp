@@ -1,6 +1,8 @@
 #pragma once
 // A closed-loop run directory (tras simulate with --controller, the best/ and evaluation/
 // runs of a campaign): traces.csv, metrics.json, metrics.csv, inputs/ and manifest.json.
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -24,6 +26,9 @@ struct ClosedLoopRecord {
   bool settling_measured_final = false;  ///< else around the reference
   metrics::PlaneMetrics horizontal, vertical;
   double wall_time_s = 0;
+  /// Per plane the IAE of an output that never moved (results/verdict.hpp): written from the
+  /// trace as each plane's `iae_standing_still`; NaN when read from a file without it.
+  std::array<double, 2> still_iae{std::nan(""), std::nan("")};
 };
 
 /// Every metric of a plane, named as in metrics.csv (and cost_st_plus_ov).

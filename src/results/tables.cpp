@@ -6,6 +6,7 @@
 
 #include "results/json_util.hpp"
 #include "results/names.hpp"
+#include "results/verdict.hpp"
 #include "util/error.hpp"
 #include "util/format.hpp"
 
@@ -32,6 +33,7 @@ TextTable table3Text(const AssessmentTables& t) {
   TextTable x{"Table 3 - tuned weights (q_i convention of the design; gains on the design model)",
               {"plane", "Q11", "R", "Q11/R", "K", "K_e", "paper Q11", "paper R", "paper Q11/R"},
               {false, true, true, true, false, true, true, true, true},
+              {},
               {}};
   for (const auto& r : t.table3) {
     std::string k;
@@ -52,6 +54,7 @@ TextTable section7Text(const AssessmentTables& t) {
       "input; paper: their MATLAB estimate)",
       {"plane", "bandwidth [rad/s]", "paper", "GM [dB]", "paper", "PM [deg]", "paper"},
       {false, true, true, true, true, true, true},
+      {},
       {}};
   for (const auto& r : t.section7)
     x.rows.push_back({r.plane, fmt(r.bandwidth, 3), fmt(r.paper_bandwidth), fmt(r.gm_db),
@@ -60,19 +63,33 @@ TextTable section7Text(const AssessmentTables& t) {
 }
 
 TextTable metricText(const MetricTable& m) {
-  TextTable x{m.title, {"controller", "plane"}, {false, false}, {}};
+  TextTable x{m.title, {"controller", "plane"}, {false, false}, {}, {}};
   for (const auto& k : m.keys) {
     x.header.push_back(heading(k)), x.header.push_back("paper");
     x.right.push_back(true), x.right.push_back(true);
   }
   for (const auto& r : m.rows) {
-    std::vector<std::string> row = {r.controller + (r.failed ? " (FAILED)" : ""), r.plane};
+    const bool result = r.isResult();
+    std::string label = r.controller;
+    if (r.failed)
+      label += " (FAILED)";
+    else if (!result)
+      label += " (NOT A RESULT)";
+    std::vector<std::string> row = {label, r.plane};
     for (std::size_t i = 0; i < m.keys.size(); ++i) {
-      row.push_back(fmt(r.ours[i]) + (m.keys[i] == "st" && r.unsettled ? "*" : ""));
+      // A marked row's numbers in parentheses: they describe a loop that did not work.
+      const std::string v = fmt(r.ours[i]) + (m.keys[i] == "st" && r.unsettled ? "*" : "");
+      row.push_back(result ? v : "(" + v + ")");
       row.push_back(fmt(r.paper[i]));
     }
     x.rows.push_back(std::move(row));
+    if (!result) x.notes.push_back(r.controller + ", " + r.plane + ": " + r.why() + ".");
   }
+  if (!x.notes.empty())
+    x.notes.insert(x.notes.begin(),
+                   "Rows marked FAILED or NOT A RESULT (numbers in parentheses) are not "
+                   "results: the loop failed, its control was saturated most of the run, or it "
+                   "tracked its reference no better than an output that never moved.");
   return x;
 }
 
@@ -87,7 +104,9 @@ std::string markdown(const TextTable& t) {
     for (const auto& c : row) s += " " + c + " |";
     s += "\n";
   }
-  return s + "\n";
+  s += "\n";
+  for (const auto& n : t.notes) s += "> " + n + "\n";
+  return s + (t.notes.empty() ? "" : "\n");
 }
 
 std::vector<double> doubles(const json& a) {
@@ -101,6 +120,20 @@ json nums(const std::vector<double>& v) {
   return a;
 }
 }  // namespace
+
+bool MetricRow::isResult() const {
+  return !failed && why().empty();
+}
+
+std::string MetricRow::why() const {
+  if (failed) return "the run failed" + (failure.empty() ? std::string() : " (" + failure + ")");
+  metrics::PlaneMetrics m;
+  m.sat_fraction = sat_fraction;
+  PlaneVerdict v = planeVerdict(m, std::nan(""));
+  v.tracking_ratio = tracking_ratio;
+  v.not_tracking = std::isfinite(tracking_ratio) && !(tracking_ratio < kNoTracking);
+  return verdictText(v);
+}
 
 std::string tablesHeading(const AssessmentTables& t) {
   return t.campaign + ": tuned " + t.label + " against the paper";
@@ -156,8 +189,15 @@ void writeTables(const fs::path& dir, const AssessmentTables& t) {
                       {"failed", r.failed},
                       {"unsettled", r.unsettled},
                       {"ours", nums(r.ours)},
-                      {"paper", nums(r.paper)}});
-      json flat = {{"controller", r.controller}, {"plane", r.plane}, {"scenario", m.scenario}};
+                      {"paper", nums(r.paper)},
+                      {"failure", r.failure},
+                      {"sat_fraction", r.sat_fraction},
+                      {"tracking_ratio", num(r.tracking_ratio)},
+                      {"result", r.isResult()}});
+      json flat = {{"controller", r.controller},
+                   {"plane", r.plane},
+                   {"scenario", m.scenario},
+                   {"result", r.isResult()}};
       for (std::size_t i = 0; i < m.keys.size(); ++i)
         flat[m.keys[i]] = num(r.ours[i]), flat["paper_" + m.keys[i]] = num(r.paper[i]);
       runs.push_back(flat);
@@ -197,10 +237,19 @@ AssessmentTables readTables(const fs::path& dir) {
                     m.at("experiment").get<std::string>(),
                     m.at("keys").get<std::vector<std::string>>(),
                     {}};
-      for (const json& r : m.at("rows"))
-        x.rows.push_back({r.at("controller").get<std::string>(), r.at("plane").get<std::string>(),
-                          r.at("failed").get<bool>(), r.at("unsettled").get<bool>(),
-                          doubles(r.at("ours")), doubles(r.at("paper"))});
+      for (const json& r : m.at("rows")) {
+        MetricRow row;
+        row.controller = r.at("controller").get<std::string>();
+        row.plane = r.at("plane").get<std::string>();
+        row.failed = r.at("failed").get<bool>();
+        row.unsettled = r.at("unsettled").get<bool>();
+        row.ours = doubles(r.at("ours"));
+        row.paper = doubles(r.at("paper"));
+        row.failure = r.value("failure", "");
+        row.sat_fraction = numberOr(r, "sat_fraction", 0.0);
+        row.tracking_ratio = numberOr(r, "tracking_ratio", std::nan(""));
+        x.rows.push_back(std::move(row));
+      }
       t.tables.push_back(std::move(x));
     }
   } catch (const json::exception& e) {

@@ -3,6 +3,7 @@
 // weights), section 7 (linear analysis), Tables 4-7 and the observer study (ours | paper per
 // metric). tables.md and the report's tables are both rendered from it (textTables).
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,13 @@ struct MetricRow {
   bool failed = false;
   bool unsettled = false;           ///< the run did not settle (ST = run length)
   std::vector<double> ours, paper;  ///< per key; NaN where absent
+  std::string failure;              ///< why the run failed (failed = true)
+  double sat_fraction = 0;          ///< share of the run with the control saturated
+  double tracking_ratio = std::numeric_limits<double>::quiet_NaN();  ///< results/verdict.hpp
+  /// False for a failed run, a plane saturated most of the run or one that does not track: its
+  /// row is marked and explained under the table, its numbers are not results.
+  bool isResult() const;
+  std::string why() const;  ///< what makes it no result; "" for a result
 };
 struct MetricTable {
   std::string title, scenario, experiment;  ///< experiment: step | square | disturbance | ""
@@ -47,6 +55,7 @@ struct TextTable {
   std::vector<std::string> header;
   std::vector<bool> right;
   std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> notes;  ///< printed under the table (marked rows explained)
 };
 /// The heading, the introduction and the notes.
 std::string tablesHeading(const AssessmentTables& t);
