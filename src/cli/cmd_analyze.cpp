@@ -46,10 +46,13 @@ int analyzeFile(const Options& o) {
                                                      {results::hashInput("design", o.file)}));
   };
   if (o.json) {
-    std::cout << engine::analyzeDesign(df, dir).dump(2) << "\n";
+    std::cout << engine::analyzeDesign(df, dir, /*write_json=*/true).dump(2) << "\n";
     manifest();
     return 0;
   }
+  // analysis.json and the frequency responses (what `tras report DIR` reads).
+  (void)engine::analyzeDesign(df, dir, /*write_json=*/true);
+  bool any_paper = false;
   const std::vector<PlaneDesign> designs = engine::designPlanes(df);
   fs::create_directories(dir);
   std::printf("design %s (%s)\n", df.name.c_str(), o.file.c_str());
@@ -84,16 +87,25 @@ int analyzeFile(const Options& o) {
         "  step r -> y: rise %.4g s, settling (2%%) %.4g s, overshoot %.3g %%, peak %.4g at %.4g "
         "s\n",
         a.step.rise_time, a.step.settling_time, a.step.overshoot, a.step.peak, a.step.peak_time);
-    std::printf("  %-22s %12s %14s\n", "", "ours", "paper s.7 (*)");
-    std::printf("  %-22s %12.3f %14.2f\n", "bandwidth [rad/s]", a.bandwidth, pv.bw);
-    std::printf("  %-22s %12.2f %14.0f\n", "gain margin [dB]", a.margins.gain_margin_db, pv.gm_db);
-    std::printf("  %-22s %12.2f %14.0f\n", "phase margin [deg]", a.margins.phase_margin_deg,
-                pv.pm_deg);
+    // The paper's section 7 values belong to its own designs: plants as printed (Eqs. 11/12).
+    if (e.plant_source.rfind("printed", 0) == 0) {
+      any_paper = true;
+      std::printf("  %-22s %12s %14s\n", "", "ours", "paper s.7 (*)");
+      std::printf("  %-22s %12.3f %14.2f\n", "bandwidth [rad/s]", a.bandwidth, pv.bw);
+      std::printf("  %-22s %12.2f %14.0f\n", "gain margin [dB]", a.margins.gain_margin_db,
+                  pv.gm_db);
+      std::printf("  %-22s %12.2f %14.0f\n", "phase margin [deg]", a.margins.phase_margin_deg,
+                  pv.pm_deg);
+    }
     std::printf("  frequency response: %s\n", csv.string().c_str());
   }
-  std::printf(
-      "\n(*) the paper's estimates from MATLAB/Simulink linear analysis of their loops (their\n"
-      "    loop-opening point is not stated); ours: the loop broken at the plant input.\n");
+  if (any_paper)
+    std::printf(
+        "\n(*) the paper's estimates from MATLAB/Simulink linear analysis of their loops (their\n"
+        "    loop-opening point is not stated); ours: the continuous-time loop broken at the\n"
+        "    plant input.\n");
+  std::printf("\nwrote %s/{analysis.json, <plane>_freqresp.csv, manifest.json}\n",
+              dir.string().c_str());
   manifest();
   return 0;
 }

@@ -2,12 +2,14 @@
 // of the best cost (median, min, max over seeds) against evaluations.
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/format.hpp"
 #include "engine/campaign.hpp"
 #include "engine/comparison.hpp"
 #include "util/error.hpp"
@@ -43,10 +45,16 @@ int compare(const Options& o) {
     co.tuners.push_back(engine::parseTunerSpec(t, c, "--tuner"));
   for (int s = 1; s <= o.seeds; ++s) co.seeds.push_back(static_cast<std::uint64_t>(s));
   const bool show = !o.quiet && isatty(STDERR_FILENO);
-  co.on_run = [show](const std::string& run, std::size_t done, std::size_t total) {
+  const auto t0 = std::chrono::steady_clock::now();
+  co.on_run = [show, t0](const std::string& run, std::size_t done, std::size_t total) {
     if (!show) return;
-    std::fprintf(stderr, "\r%zu/%zu runs done%s%s\033[K", done, total, run.empty() ? "" : ", now ",
-                 run.c_str());
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    char eta[48] = "";
+    if (done > 0 && done < total)
+      std::snprintf(eta, sizeof eta, ", ETA %.0f s",
+                    el / static_cast<double>(done) * static_cast<double>(total - done));
+    std::fprintf(stderr, "\r%zu/%zu runs done, %.0f s%s%s%s\033[K", done, total, el, eta,
+                 run.empty() ? "" : ", now ", run.c_str());
     if (run.empty()) std::fputc('\n', stderr);
     std::fflush(stderr);
   };
@@ -79,11 +87,10 @@ void addCompareCommand(CLI::App& app, std::function<int()>& run) {
   c->add_option("CAMPAIGN", o.campaign, "campaign file (e.g. scenarios/campaigns/paper.yaml)")
       ->required();
   c->add_option("--tuner", o.tuners, "tuner spec (repeatable; default: the list below)");
-  c->add_option("--seeds", o.seeds, "seeds 1..N per tuner (default 5)")->check(CLI::PositiveNumber);
+  c->add_option("--seeds", o.seeds, "seeds 1..N per tuner (default 5)")->check(positiveCount());
   c->add_option("--budget", o.budget, "evaluations per phase (default: the campaign's)")
-      ->check(CLI::PositiveNumber);
-  c->add_option("--threads", o.threads, "worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(positiveCount());
+  c->add_option("--threads", o.threads, "worker threads (0: all cores)")->check(threadCount());
   c->add_option("--out", o.out, "results root (default results)");
   c->add_option("--id", o.id, "comparison id (default compare-<timestamp>)");
   c->add_flag("--quiet,-q", o.quiet, "print nothing but errors");

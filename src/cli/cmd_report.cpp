@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/format.hpp"
 #include "report/report.hpp"
 #include "util/error.hpp"
 
@@ -43,8 +44,9 @@ int report(const Options& o) {
     std::size_t images = 0;
     for (const auto& fig : r.figures) images += fig.images.size();
     if (!o.no_figures)
-      std::printf("  %zu figures (%zu image files) in %s/figures/%s\n", r.figures.size(), images,
-                  o.dir.c_str(), r.gnuplot_found ? "" : " (gnuplot missing: scripts only)");
+      std::printf("  %s (%s) in %s/figures/%s\n", counted(r.figures.size(), "figure").c_str(),
+                  counted(images, "image file").c_str(), o.dir.c_str(),
+                  r.gnuplot_found ? "" : " (gnuplot missing: scripts only)");
     std::printf("  wrote %s and %s\n", r.markdown.c_str(), r.html.c_str());
   }
   return 0;

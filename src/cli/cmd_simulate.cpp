@@ -15,6 +15,7 @@
 #include "engine/evaluate.hpp"
 #include "engine/run_record.hpp"
 #include "results/open_loop_run.hpp"
+#include "results/verdict.hpp"
 #include "sim/open_loop.hpp"
 #include "util/error.hpp"
 
@@ -62,11 +63,18 @@ int simulateClosedLoop(const Options& o, const config::Scenario& s) {
                 100 * s.closed.settling_band,
                 s.closed.settling_measured_final ? "measured final value" : "reference");
     if (ev.failed) std::printf("  RUN FAILED: %s (penalty %.1f)\n", ev.failure.c_str(), ev.penalty);
+    for (int p = 0; p < 2; ++p) {
+      const results::PlaneVerdict v = results::planeVerdict(p == 0 ? ev.horizontal : ev.vertical,
+                                                            results::standingStillIae(ev.trace, p));
+      if (!ev.failed && !v.ok())
+        std::printf("  NOT A RESULT (%s): %s\n", p == 0 ? "horizontal" : "vertical",
+                    results::verdictText(v).c_str());
+    }
     std::printf("  wrote %s/{traces.csv, metrics.json, metrics.csv, inputs/}\n",
                 dir.string().c_str());
   }
   if (!o.no_report) writeRunReport(dir.string(), o.quiet);
-  return 0;
+  return ev.failed ? kExitRunFailed : 0;
 }
 
 int simulate(const Options& o) {
@@ -116,7 +124,7 @@ int simulate(const Options& o) {
     std::printf("  wrote %s/{traces.csv, summary.json, inputs/}\n", dir.string().c_str());
   }
   if (!o.no_report) writeRunReport(dir.string(), o.quiet);
-  return tr.failed ? 1 : 0;
+  return tr.failed ? kExitRunFailed : 0;
 }
 
 }  // namespace
@@ -132,7 +140,8 @@ void addSimulateCommand(CLI::App& app, std::function<int()>& run) {
       "loop; writes results/<scenario>__<controller>/traces.csv (references, outputs, states,\n"
       "u, saturated u, observer estimates, integrator states), metrics.json, metrics.csv and\n"
       "the inputs, and prints the metrics per plane. A failed run (non-finite state, end stop,\n"
-      "rotor overspeed) is reported with its penalty and exits 0; bad input exits 2.");
+      "rotor overspeed) is reported with its penalty, its files are written and it exits 3;\n"
+      "bad input exits 2.");
   c->add_option("SCENARIO", o.scenario, "scenario file (e.g. scenarios/openloop_default.yaml)")
       ->required();
   c->add_option("--controller,-c", o.controller,

@@ -293,7 +293,7 @@ void addTuneCommand(CLI::App& app, std::function<int()>& run) {
   c->add_option("--run", o.run_id, "run id (default: a timestamp); required with --resume");
   c->add_flag("--resume", o.resume, "continue the run given by --run from its journal");
   c->add_option("--threads", o.threads, "worker threads (0: all cores; default: the campaign's)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(threadCount());
   c->add_option("--out", o.out, "results root (default results)");
   c->add_flag("--quiet,-q", o.quiet, "print nothing but errors");
   c->add_flag("--no-assess", o.no_assess,

@@ -5,6 +5,10 @@
 
 namespace tras::cli {
 
+/// Exit codes: 0 success, 1 internal error, 2 bad input, 3 a simulated run failed (end stop,
+/// non-finite state, rotor overspeed; its files are written), 130 interrupted.
+inline constexpr int kExitRunFailed = 3;
+
 /// Adds a subcommand; `run` is set to its action (returns the exit code).
 void addModelCommand(CLI::App& app, std::function<int()>& run);
 void addLinearizeCommand(CLI::App& app, std::function<int()>& run);

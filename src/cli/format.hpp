@@ -1,5 +1,6 @@
 #pragma once
 // Text and JSON formatting shared by the `tras` subcommands.
+#include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <string>
 
@@ -21,6 +22,19 @@ void printRow(const char* name, const Eigen::MatrixXd& M);
 /// false.
 void requirePlainName(const std::string& value, const std::string& option,
                       bool allow_empty = false);
+
+/// --threads: 0 (all cores) or a positive count, said in words (CLI11's NonNegativeNumber
+/// prints its bound, 1.8e308, in full).
+CLI::Validator threadCount();
+/// A positive whole number (--seeds, --budget), said in words.
+CLI::Validator positiveCount();
+
+/// For a word that is no subcommand of `app`: "; did you mean 'simulate'?" naming the nearest
+/// subcommand (edit distance <= 3), else "".
+std::string nearestSubcommand(const CLI::App& app, const std::string& word);
+
+/// "1 figure", "2 figures".
+std::string counted(std::size_t n, const std::string& noun);
 
 /// The end-of-run report (report.md, report.html, figures) of `run_dir`; a failure is a
 /// warning on stderr, never the command's failure. Prints the report path unless quiet.

@@ -1,9 +1,11 @@
 // tras: the TRAS tuning workbench command line. Exit codes: 0 success, 2 bad input
-// (a malformed file, option or an infeasible request), 1 internal error.
+// (a malformed file, option or an infeasible request), 1 internal error, 3 a simulated run
+// failed (cli/commands.hpp).
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/format.hpp"
 #include "util/error.hpp"
 
 int main(int argc, char** argv) {
@@ -12,7 +14,8 @@ int main(int argc, char** argv) {
       "tune (PSO/NLopt campaigns, the default one reproduces the paper), compare tuners,\n"
       "simulate, analyze designs, identify models from rig data, export and verify gain files,\n"
       "report runs; see README.md for the workflow.\n"
-      "Exit codes: 0 success, 2 bad input, 1 internal error."};
+      "Exit codes: 0 success, 2 bad input, 1 internal error, 3 a simulated run failed\n"
+      "(end stop, non-finite state, rotor overspeed; its files are written), 130 interrupted."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "tras-workbench 0.1.0");
   std::function<int()> run;
@@ -26,6 +29,18 @@ int main(int argc, char** argv) {
   tras::cli::addExportCommand(app, run);
   tras::cli::addVerifyCommand(app, run);
   tras::cli::addReportCommand(app, run);
+  // A mistyped subcommand: CLI11 would only say that one is required.
+  if (argc >= 2 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+      known = known || sub->check_name(word);
+    if (!known) {
+      std::cerr << "error: '" << word << "' is not a tras subcommand"
+                << tras::cli::nearestSubcommand(app, word) << " (tras --help lists them)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -186,6 +186,7 @@ Assessment assessment(const Node& a, const std::string& file) {
 
 CampaignFile loadCampaignFile(const std::string& file) {
   const Node root = Node::loadFile(file);
+  root.expectFormat("tras-campaign/1");
   root.allowOnly({"format", "name", "description", "scenarios", "controller", "mode", "search",
                   "objective", "tuner", "budget", "seed", "threads", "assess"});
   if (root["format"].string() != "tras-campaign/1") root["format"].fail("expected tras-campaign/1");

@@ -39,9 +39,7 @@ runtime::PidTerm readPid(const Node& n) {
 
 ControllerFile loadControllerFile(const std::string& file) {
   const Node root = Node::loadFile(file);
-  const std::string fmt = root["format"].string();
-  if (fmt != "tras-controller/1")
-    root["format"].fail("expected 'tras-controller/1', got '" + fmt + "'");
+  root.expectFormat("tras-controller/1");
   ControllerFile c;
   c.file = file;
   c.name = root.has("name") ? root["name"].string() : std::filesystem::path(file).stem().string();

@@ -250,6 +250,7 @@ CoupledDesignEntry coupledEntry(const Node& n) {
 }
 
 DesignFile parse(const Node& root, const std::string& file) {
+  root.expectFormat("tras-design/1");
   root.allowOnly({"format", "name", "description", "horizontal", "vertical", "coupled"});
   if (root["format"].string() != "tras-design/1") root["format"].fail("expected tras-design/1");
   DesignFile d;

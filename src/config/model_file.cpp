@@ -236,6 +236,7 @@ model::Limits readLimits(const Node& n) {
 }
 
 LoadedModel load(const Node& root) {
+  root.expectFormat("tras-model/1");
   root.allowOnly({"format", "model", "description", "parameters", "characteristics", "limits"});
   const std::string fmt = root["format"].string();
   if (fmt != "tras-model/1") root["format"].fail("expected 'tras-model/1', got '" + fmt + "'");

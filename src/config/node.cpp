@@ -77,6 +77,39 @@ void Node::allowOnly(std::initializer_list<const char*> allowed) const {
   }
 }
 
+namespace {
+/// What each tras-*/1 format holds, for "this is a ... file" messages.
+std::string formatKind(const std::string& f) {
+  static const std::pair<const char*, const char*> kKinds[] = {
+      {"tras-model/1", "a plant model file"},
+      {"tras-scenario/1", "a scenario file"},
+      {"tras-design/1", "a controller design file"},
+      {"tras-controller/1", "a controller file"},
+      {"tras-campaign/1", "a tuning campaign file"},
+      {"tras-identify/1", "an identification config"},
+      {"tras-paper-tables/1", "the paper's tables"}};
+  for (const auto& [name, kind] : kKinds)
+    if (f == name) return kind;
+  return "";
+}
+}  // namespace
+
+void Node::expectFormat(const std::string& expected) const {
+  const std::string want = "'" + expected + "' (" + formatKind(expected) + ")";
+  if (!node_.IsMap()) fail("expected a YAML mapping with format: " + want);
+  if (!has("format")) {
+    // A tras-run/1 directory or an unrelated YAML file: say what the file would have to be.
+    throw InputError(file_, "format", "missing: expected format: " + want);
+  }
+  const Node f = (*this)["format"];
+  if (!f.isScalar()) f.fail("expected " + want);
+  const std::string got = f.node_.Scalar();
+  if (got == expected) return;
+  const std::string kind = formatKind(got);
+  f.fail("expected " + want + "; this is " +
+         (kind.empty() ? "a '" + got + "' file" : kind + " ('" + got + "')"));
+}
+
 Node Node::at(std::size_t i) const {
   if (!node_.IsSequence()) fail("expected a sequence");
   return Node(node_[i], file_, path_ + "[" + std::to_string(i) + "]");

@@ -25,6 +25,9 @@ class Node {
   std::optional<Node> optional(const std::string& key) const;
   /// Refuses any key not in `allowed` (a typo must never fall back to a default).
   void allowOnly(std::initializer_list<const char*> allowed) const;
+  /// The document's `format:` must be `expected` (e.g. "tras-campaign/1"); another tras file
+  /// (a model given where a campaign belongs) is refused naming both kinds. Call it first.
+  void expectFormat(const std::string& expected) const;
 
   bool isMap() const { return node_.IsMap(); }
   bool isSequence() const { return node_.IsSequence(); }

@@ -19,6 +19,7 @@ PaperPlaneValues planeValues(const Node& n) {
 
 PaperTables loadPaperTables(const std::string& file) {
   const Node root = Node::loadFile(file);
+  root.expectFormat("tras-paper-tables/1");
   root.allowOnly({"format", "source", "table3", "experiments"});
   if (root["format"].string() != "tras-paper-tables/1")
     root["format"].fail("expected tras-paper-tables/1");

@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
+#include <variant>
 
 #include "config/csv.hpp"
 #include "config/node.hpp"
 #include "util/error.hpp"
+#include "util/format.hpp"
 
 namespace tras::config {
 namespace {
@@ -173,8 +176,8 @@ void parseClosedLoop(const Node& root, Scenario& s) {
     q.allowOnly({"encoder_counts_per_turn", "rpm_step"});
     if (q.has("encoder_counts_per_turn")) {
       c.encoder_counts_per_turn = q["encoder_counts_per_turn"].integer();
-      if (c.encoder_counts_per_turn < 1)
-        q["encoder_counts_per_turn"].fail("expected a positive count");
+      if (c.encoder_counts_per_turn < 0)  // 0 (or absent): no quantisation
+        q["encoder_counts_per_turn"].fail("expected a positive count, or 0 for none");
     }
     if (q.has("rpm_step")) {
       c.rpm_step = q["rpm_step"].number();
@@ -221,6 +224,52 @@ void parseClosedLoop(const Node& root, Scenario& s) {
   }
 }
 
+/// The model's end stops of one plane.
+std::pair<double, double> endStops(const LoadedModel& m, bool horizontal) {
+  const model::Limits l = std::visit([](const auto& x) { return x.params().limits; }, m.model);
+  return horizontal ? std::pair{l.alpha_h_min, l.alpha_h_max}
+                    : std::pair{l.alpha_v_min, l.alpha_v_max};
+}
+
+/// "(degrees? 45 deg = 0.7854 rad)" when v read as degrees is within (lo, hi).
+std::string degreesHint(double v, double lo, double hi) {
+  const double rad = v * std::numbers::pi / 180;
+  if (!(rad > lo && rad < hi)) return "";
+  return util::format(" (degrees? %g deg = %.4g rad)", v, rad);
+}
+
+/// An angle a plane cannot reach: beyond (or, for a reference, at) the model's end stops.
+void checkAngle(const Node& n, double v, const LoadedModel& m, bool horizontal, bool reference,
+                const std::string& when) {
+  const auto [lo, hi] = endStops(m, horizontal);
+  const bool bad = reference ? !(v > lo && v < hi) : !(v >= lo && v <= hi);
+  if (!bad) return;
+  n.fail(util::format("expected %s within the %s end stops (%g, %g) rad of the model, got %g%s%s",
+                      reference ? "a reference" : "an angle", horizontal ? "azimuth" : "pitch", lo,
+                      hi, v, when.c_str(), degreesHint(v, lo, hi).c_str()));
+}
+
+/// References and initial angles within the end stops (a reference in degrees runs into a stop).
+void checkWithinStops(const Node& root, const Scenario& s) {
+  if (root.has("initial_state")) {
+    const Node i = root["initial_state"];
+    if (i.has("alpha_h")) checkAngle(i["alpha_h"], s.initial.alpha_h, s.model, true, false, "");
+    if (i.has("alpha_v")) checkAngle(i["alpha_v"], s.initial.alpha_v, s.model, false, false, "");
+  }
+  if (s.open_loop) return;
+  const int n = s.steps() + 1;
+  for (int p = 0; p < 2; ++p) {
+    const std::vector<double> r = sim::sample(p == 0 ? s.closed.r_h : s.closed.r_v, s.Ts, n);
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      const auto [lo, hi] = endStops(s.model, p == 0);
+      if (!(r[k] > lo && r[k] < hi)) {
+        checkAngle(root["reference"][p == 0 ? "horizontal" : "vertical"], r[k], s.model, p == 0,
+                   true, util::format(" at t = %g s", static_cast<double>(k) * s.Ts));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Scenario loadOpenLoopScenario(const std::string& file) {
@@ -232,6 +281,7 @@ Scenario loadOpenLoopScenario(const std::string& file) {
 
 Scenario loadScenario(const std::string& file) {
   const Node root = Node::loadFile(file);
+  root.expectFormat("tras-scenario/1");
   root.allowOnly({"format", "name", "description", "plant", "Ts", "duration", "initial_state",
                   "input", "reference", "disturbances", "noise", "quantisation", "actuator",
                   "delay_samples", "failure", "metrics"});
@@ -296,6 +346,7 @@ Scenario loadScenario(const std::string& file) {
   if (root.has("reference")) {
     s.open_loop = false;
     parseClosedLoop(root, s);
+    checkWithinStops(root, s);
     return s;
   }
   for (const char* k :
@@ -318,6 +369,7 @@ Scenario loadScenario(const std::string& file) {
                       std::to_string(v));
       }
   }
+  checkWithinStops(root, s);
   return s;
 }
 

@@ -94,8 +94,7 @@ void validateTuner(const config::CampaignFile& c) {
     try {
       (void)tuners::makeTuner(c.tuner.name, box, s);
     } catch (const std::exception& e) {
-      throw InputError(c.file, "tuner.name",
-                       "unknown tuner '" + c.tuner.name + "' (" + e.what() + ")");
+      throw InputError(c.file, "tuner.name", e.what());  // names the tuner and the valid ones
     }
     try {
       (void)tuners::makeTuner(c.tuner.name, box, settingsOf(c));

@@ -42,6 +42,14 @@ TunerSpec parseTunerSpec(const std::string& spec, const config::CampaignFile& c,
     any = true;
   }
   if (!any && t.tuner.name == c.tuner.name) t.tuner.options = c.tuner.options;
+  // A bad name or option is the spec's fault (--tuner), not the campaign file's.
+  config::CampaignFile probe = c;
+  probe.tuner = t.tuner;
+  try {
+    validateTuner(probe);
+  } catch (const InputError& e) {
+    throw InputError(what, spec, e.expected());
+  }
   return t;
 }
 
@@ -123,6 +131,7 @@ ComparisonResult compareTuners(const config::CampaignFile& c, const ComparisonOp
   md += "\n|---|---|";
   for (std::size_t k = 0; k < o.checkpoints.size(); ++k) md += "---:|";
   md += "\n";
+  bool unfinished = false;
   for (std::size_t i = 0; i < o.tuners.size(); ++i) {
     for (const auto& [phase, per] : costs[i]) {
       md += "| " + o.tuners[i].label + " | " + phase + " |";
@@ -133,8 +142,25 @@ ComparisonResult compareTuners(const config::CampaignFile& c, const ComparisonOp
         r.median = median(per[k]);
         r.min = *std::min_element(per[k].begin(), per[k].end());
         r.max = *std::max_element(per[k].begin(), per[k].end());
-        char b[96];
-        std::snprintf(b, sizeof b, " %.4g [%.4g, %.4g] |", r.median, r.min, r.max);
+        // Seeds whose tuner had not told its first batch by this checkpoint have no cost yet
+        // (+inf): "–" when none had, else the statistics of those that had.
+        std::vector<double> told;
+        for (double v : per[k])
+          if (std::isfinite(v)) told.push_back(v);
+        char b[128];
+        if (told.empty()) {
+          std::snprintf(b, sizeof b, " – |");
+          unfinished = true;
+        } else {
+          std::snprintf(b, sizeof b, " %.4g [%.4g, %.4g]%s |", median(told),
+                        *std::min_element(told.begin(), told.end()),
+                        *std::max_element(told.begin(), told.end()),
+                        told.size() < per[k].size() ? (" (" + std::to_string(told.size()) + " of " +
+                                                       std::to_string(per[k].size()) + " seeds)")
+                                                          .c_str()
+                                                    : "");
+          unfinished = unfinished || told.size() < per[k].size();
+        }
         md += b;
         r.seeds = per[k].size();
         res.rows.push_back(r);
@@ -142,6 +168,11 @@ ComparisonResult compareTuners(const config::CampaignFile& c, const ComparisonOp
       md += "\n";
     }
   }
+  if (unfinished)
+    md +=
+        "\n– : no seed of the tuner had finished its first batch by that many evaluations (a "
+        "tuner has no cost before its first batch is told, e.g. a swarm of 50 before 50 "
+        "evaluations); \"(k of n seeds)\": the statistics of the seeds that had.\n";
   std::vector<results::CompareRow> csv;
   for (const auto& r : res.rows)
     csv.push_back({r.tuner, r.phase, r.evaluations, r.median, r.min, r.max, r.seeds});

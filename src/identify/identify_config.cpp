@@ -73,6 +73,7 @@ constexpr int kMaxThreads = 256;  // Ceres' worker pool; more only costs memory
 
 IdentifyConfig loadIdentifyConfig(const std::string& file) {
   const Node root = Node::loadFile(file);
+  root.expectFormat("tras-identify/1");
   root.allowOnly({"format", "name", "description", "model", "data", "dynamic", "static"});
   const std::string fmt = root["format"].string();
   if (fmt != "tras-identify/1")

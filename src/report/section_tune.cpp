@@ -39,6 +39,18 @@ void historyFiles(const fs::path& dir, const results::Manifest& m, std::vector<f
     }
 }
 
+/// A legend for a history file (path relative to the run, no extension): "this campaign",
+/// "ccpidc_pso (baseline)", "pso_seed3" — not the path.
+std::string historyLabel(const std::string& name) {
+  std::vector<std::string> parts;
+  for (const auto& p : fs::path(name)) parts.push_back(p.string());
+  if (parts.size() <= 1) return "this campaign";
+  parts.pop_back();                                                 // history
+  if (parts.size() > 1 && parts.back() == "run") parts.pop_back();  // baselines/<name>/run
+  const bool baseline = parts.front() == rf::kBaselines;
+  return parts.back() + (baseline ? " (baseline)" : "");
+}
+
 struct PhaseSeries {
   std::map<std::string, Series> per;
   std::vector<std::string> order;
@@ -49,7 +61,8 @@ PhaseSeries byPhase(const std::vector<results::HistoryRow>& h) {
   for (const auto& r : h) {
     if (!s.per.count(r.phase)) s.order.push_back(r.phase);
     Series& x = s.per[r.phase];
-    x.x.push_back(static_cast<double>(r.iteration));
+    // Evaluations, not iterations: a hybrid tuner's batches differ in size (swarm, then 1).
+    x.x.push_back(static_cast<double>(r.evaluations));
     x.y.push_back(r.best_cost);
   }
   return s;
@@ -59,14 +72,14 @@ void convergenceFigure(Ctx& c, std::map<std::string, Panel>& panels,
                        const std::vector<std::string>& order) {
   FigureSpec f;
   f.name = "convergence";
-  f.title = "Convergence of the tuners: best cost per iteration";
+  f.title = "Convergence of the tuners: best cost against evaluations";
   f.rows = static_cast<int>(order.size());
   f.height = order.size() > 1 ? 380 * static_cast<int>(order.size()) : 560;
   const char* letters = "abcdefgh";
   for (std::size_t i = 0; i < order.size(); ++i) {
     Panel p = panels[order[i]];
     p.title = "(" + std::string(1, letters[i % 8]) + ") " + order[i] + " phase: best cost";
-    p.xlabel = "iteration (batch of the tuner)";
+    p.xlabel = "evaluations";
     p.ylabel = "best cost so far";
     double lo = 1e300, hi = -1e300;
     for (const auto& s : p.series)
@@ -75,9 +88,13 @@ void convergenceFigure(Ctx& c, std::map<std::string, Panel>& panels,
     if (lo > 0 && hi / lo > 30) p.logy = true;
     f.panels.push_back(p);
   }
-  c.figure(f,
-           "Best cost per iteration of each tuner run, one panel per phase (cf. the paper's "
-           "Fig. 2: (a) horizontal, (b) vertical controller).");
+  // The panels as they are: (a) horizontal, (b) vertical only for a decoupled run.
+  std::string panels_text;
+  for (std::size_t i = 0; i < order.size(); ++i)
+    panels_text += std::string(i ? ", " : "") + "(" + letters[i % 8] + ") " + order[i];
+  const bool paper_like = order.size() == 2 && order[0] == "horizontal" && order[1] == "vertical";
+  c.figure(f, "Best cost so far against evaluations of each tuner run, one panel per phase: " +
+                  panels_text + (paper_like ? " (cf. the paper's Fig. 2)." : "."));
 }
 
 void convergenceSection(Ctx& c, int level) {
@@ -102,17 +119,19 @@ void convergenceSection(Ctx& c, int level) {
     }
     std::string name = rel(file, c.dir);
     name = name.substr(0, name.size() - 4);
+    const std::string legend = historyLabel(name);
     const PhaseSeries ps = byPhase(h);
     for (const auto& ph : ps.order) {
       Series s = ps.per.at(ph);
-      s.title = name;
+      s.title = legend;
       s.style = lineStyle(colour, 1.8);
       if (!panels.count(ph)) order.push_back(ph);
       panels[ph].series.push_back(s);
-      double evals = kNaN;
+      double evals = kNaN, iters = kNaN;
       for (const auto& r : h)
-        if (r.phase == ph) evals = static_cast<double>(r.evaluations);
-      rows.push_back({name, ph, fmt(s.x.empty() ? kNaN : s.x.back(), "%.0f"), fmt(evals, "%.0f"),
+        if (r.phase == ph)
+          evals = static_cast<double>(r.evaluations), iters = static_cast<double>(r.iteration);
+      rows.push_back({name, ph, fmt(iters, "%.0f"), fmt(evals, "%.0f"),
                       fmt(s.y.empty() ? kNaN : s.y.back(), "%.6g")});
     }
     ++colour;

@@ -3,11 +3,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "util/file.hpp"
 
@@ -296,4 +298,219 @@ TEST(Cli, CompareBadTunerSpecIsBadInput) {
                 " --id ok --tuner lhs"),
             0);
   EXPECT_TRUE(fs::exists(out / "tiny_pso" / "ok" / "table.md"));
+}
+
+namespace {
+// A closed-loop scenario file in a temp dir: the 10 s step of tinyCampaign with `reference` (the
+// two plane lines), `initial` and `extra` lines; returns its path.
+fs::path stepScenario(const std::string& name, const std::string& reference,
+                      const std::string& initial = "{alpha_h: 0, alpha_v: 0}",
+                      const std::string& extra = "") {
+  const fs::path d = fs::temp_directory_path() / ("tras_cli_rough_" + std::to_string(getpid()));
+  fs::create_directories(d);
+  const fs::path f = d / (name + ".yaml");
+  std::ofstream(f) << "format: tras-scenario/1\nname: " << name << "\nplant: {model: " << kSrc
+                   << "/scenarios/models/inteco.yaml, integrator: dp5, substeps: 1}\n"
+                      "Ts: 0.01\nduration: 10\ninitial_state: "
+                   << initial << "\nreference:\n"
+                   << reference << extra;
+  return f;
+}
+const std::string kSteps =
+    "  horizontal: {type: step, time: 0, initial: 0, final: 0.8}\n"
+    "  vertical: {type: step, time: 0, initial: 0, final: 0.3}\n";
+struct Rough {
+  std::string args;
+  int code;
+  std::vector<std::string> fragments;
+};
+void expectAll(const std::vector<Rough>& cases) {
+  for (const Rough& c : cases) {
+    std::string err;
+    EXPECT_EQ(runErr(c.args, err), c.code) << c.args << "\n" << err;
+    for (const auto& f : c.fragments)
+      EXPECT_NE(err.find(f), std::string::npos) << c.args << "\nwanted: " << f << "\ngot: " << err;
+  }
+}
+}  // namespace
+
+// A reference or initial angle beyond the model's end stops is refused when the scenario loads
+// (exit 2), with a hint when the number reads as degrees; one within the stops runs.
+TEST(Cli, ReferencesBeyondEndStopsAreRefusedAtLoad) {
+  const std::string ctl = " --controller " + kSrc + "/scenarios/controllers/dilqrc_paper.yaml";
+  const fs::path deg = stepScenario("deg",
+                                    "  horizontal: {type: step, time: 0, initial: 0, final: 45}\n"
+                                    "  vertical: {type: step, time: 0, initial: 0, final: 0.3}\n");
+  const fs::path pitch =
+      stepScenario("pitch",
+                   "  horizontal: {type: constant, value: 0}\n"
+                   "  vertical: {type: sine, amplitude: 2, frequency_hz: 0.1}\n");
+  const fs::path init = stepScenario("init", kSteps, "{alpha_h: 0, alpha_v: 30}");
+  expectAll({
+      {"simulate " + deg.string() + ctl + " --quiet --no-report --out /tmp/tras_x_deg",
+       2,
+       {"reference.horizontal", "end stops (-6, 6) rad", "got 45", "degrees? 45 deg = 0.7854 rad"}},
+      {"simulate " + pitch.string() + ctl + " --quiet --no-report --out /tmp/tras_x_pitch",
+       2,
+       {"reference.vertical", "pitch end stops", "at t = "}},
+      {"simulate " + init.string() + ctl + " --quiet --no-report --out /tmp/tras_x_init",
+       2,
+       {"initial_state.alpha_v", "got 30", "degrees? 30 deg"}},
+  });
+  EXPECT_FALSE(fs::exists("/tmp/tras_x_deg"));
+}
+
+// A simulated run that fails (here the hand-tuned CCPIDC's 51 % pitch overshoot from a 1.2 rad
+// step reaches the pitch stop) writes its files and exits 3; a run that works exits 0.
+TEST(Cli, FailedRunExitsThree) {
+  const fs::path sc = stepScenario("tostop",
+                                   "  horizontal: {type: constant, value: 0}\n"
+                                   "  vertical: {type: step, time: 0, initial: 0, final: 1.2}\n",
+                                   "{alpha_h: 0, alpha_v: 0}", "failure: {at_end_stop: true}\n");
+  const fs::path out = sc.parent_path() / "tostop_run";
+  fs::remove_all(out);
+  std::string err;
+  const std::string args = "simulate " + sc.string() + " --controller " + kSrc +
+                           "/scenarios/controllers/ccpidc_manual.yaml --no-report --out " +
+                           out.string();
+  const std::string cmd = std::string(TRAS_BINARY) + " " + args + " 2>&1";
+  EXPECT_EQ(runErr(args + " --quiet", err), 3) << err;
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+  EXPECT_NE(slurp(out / "metrics.json").find("\"failed\": true"), std::string::npos);
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string text;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) text += buf;
+  EXPECT_EQ(WEXITSTATUS(pclose(p)), 3);
+  EXPECT_NE(text.find("RUN FAILED"), std::string::npos) << text;
+  const fs::path ok = stepScenario("fine", kSteps);
+  EXPECT_EQ(run("simulate " + ok.string() + " --controller " + kSrc +
+                "/scenarios/controllers/dilqrc_paper.yaml --quiet --no-report --out " +
+                (sc.parent_path() / "fine_run").string()),
+            0);
+}
+
+// A loader given another kind of tras file says which kind it is and which was expected.
+TEST(Cli, WrongKindOfFileNamesBothFormats) {
+  const std::string m = kSrc + "/scenarios/models/inteco.yaml";
+  const std::string s = kSrc + "/scenarios/paper_step.yaml";
+  expectAll({
+      {"tune " + m + " --quiet",
+       2,
+       {"expected 'tras-campaign/1' (a tuning campaign file)",
+        "this is a plant model file ('tras-model/1')"}},
+      {"simulate " + m + " --quiet", 2, {"expected 'tras-scenario/1'", "a plant model file"}},
+      {"analyze " + s, 2, {"expected 'tras-design/1'", "this is a scenario file"}},
+      {"simulate " + s + " --controller " + m + " --quiet --no-report --out /tmp/tras_x_k",
+       2,
+       {"expected 'tras-controller/1'", "this is a plant model file"}},
+      {"model show " + s, 2, {"expected 'tras-model/1'", "this is a scenario file"}},
+  });
+}
+
+// Command-line slips: a mistyped subcommand names the nearest one, --threads -1 says what is
+// allowed (no 300-digit bound), an unknown tuner on compare is blamed on --tuner once.
+TEST(Cli, CommandLineSlipsAreExplained) {
+  const fs::path campaign = tinyCampaign("pso");
+  const std::string out = " --out " + (campaign.parent_path() / "slips").string();
+  expectAll({
+      {"simulte x.yaml", 2, {"simulte", "did you mean 'simulate'"}},
+      {"tunee x.yaml", 2, {"did you mean 'tune'"}},
+      {"tune " + campaign.string() + " --threads -1 --quiet" + out,
+       2,
+       {"--threads", "0 (all cores) or a positive count"}},
+      {"compare " + campaign.string() + " --threads -1 --quiet" + out,
+       2,
+       {"--threads", "0 (all cores) or a positive count"}},
+      {"compare " + campaign.string() + " --tuner optuna --quiet" + out, 2, {"--tuner", "optuna"}},
+  });
+  std::string err;
+  runErr("tune " + campaign.string() + " --threads -1 --quiet" + out, err);
+  EXPECT_LT(err.size(), 300u) << err;
+  runErr("compare " + campaign.string() + " --tuner optuna --quiet" + out, err);
+  EXPECT_EQ(err.find(campaign.string()), std::string::npos) << "not the campaign's fault: " << err;
+  const auto first = err.find("optuna");
+  ASSERT_NE(first, std::string::npos);
+  EXPECT_EQ(err.find("unknown tuner", err.find("unknown tuner") + 1), std::string::npos)
+      << "said once: " << err;
+}
+
+// quantisation: {encoder_counts_per_turn: 0} means none (what the scenario files' comment says);
+// a negative count is refused.
+TEST(Cli, ZeroEncoderCountsMeanNoQuantisation) {
+  const std::string ctl = " --controller " + kSrc + "/scenarios/controllers/dilqrc_paper.yaml";
+  const fs::path zero = stepScenario("q0", kSteps, "{alpha_h: 0, alpha_v: 0}",
+                                     "quantisation: {encoder_counts_per_turn: 0}\n");
+  const fs::path neg = stepScenario("qneg", kSteps, "{alpha_h: 0, alpha_v: 0}",
+                                    "quantisation: {encoder_counts_per_turn: -4}\n");
+  const fs::path none = stepScenario("qnone", kSteps);
+  const fs::path d = zero.parent_path();
+  std::string err;
+  ASSERT_EQ(runErr("simulate " + zero.string() + ctl + " --quiet --no-report --out " +
+                       (d / "q0_run").string(),
+                   err),
+            0)
+      << err;
+  ASSERT_EQ(run("simulate " + none.string() + ctl + " --quiet --no-report --out " +
+                (d / "qnone_run").string()),
+            0);
+  // Same traces as without a quantisation section (names aside).
+  EXPECT_EQ(slurp(d / "q0_run" / "traces.csv"), slurp(d / "qnone_run" / "traces.csv"));
+  expectAll({{"simulate " + neg.string() + ctl + " --quiet --no-report --out /tmp/tras_x_q",
+              2,
+              {"encoder_counts_per_turn", "or 0 for none"}}});
+}
+
+// tras compare: a checkpoint before a tuner's first batch (here 10 % of 24 evaluations = 2, the
+// swarm is 8) is "–" with the reason under the table, never "inf [inf, inf]".
+TEST(Cli, CompareShowsUnfinishedCheckpointsAsDash) {
+  const fs::path campaign = tinyCampaign("pso");
+  const fs::path out = campaign.parent_path() / "results_compare_dash";
+  fs::remove_all(out);
+  ASSERT_EQ(run("compare " + campaign.string() + " --quiet --seeds 1 --out " + out.string() +
+                " --id d --tuner pso"),
+            0);
+  const std::string md = slurp(out / "tiny_pso" / "d" / "table.md");
+  EXPECT_EQ(md.find("inf"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find(" – |"), std::string::npos) << md;
+  EXPECT_NE(md.find("had finished its first batch"), std::string::npos) << md;
+}
+
+namespace {
+// stdout of `tras args` and the exit code.
+int runOut(const std::string& args, std::string& out) {
+  FILE* p = popen((std::string(TRAS_BINARY) + " " + args + " 2>/dev/null").c_str(), "r");
+  if (!p) return -1;
+  out.clear();
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int st = pclose(p);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+}  // namespace
+
+// tras analyze --out writes analysis.json (what tras report reads); the paper's section 7
+// column only for designs on the paper's printed plants.
+TEST(Cli, AnalyzeWritesAnalysisJsonAndPaperColumnOnlyForPaperPlants) {
+  const fs::path d = fs::temp_directory_path() / ("tras_cli_analyze_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  std::string out;
+  ASSERT_EQ(runOut("analyze " + kSrc + "/scenarios/designs/paper_table3.yaml --out " +
+                       (d / "paper").string(),
+                   out),
+            0);
+  EXPECT_NE(out.find("paper s.7"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(d / "paper" / "analysis.json"));
+  EXPECT_NE(slurp(d / "paper" / "analysis.json").find("\"planes\""), std::string::npos);
+  ASSERT_EQ(runOut("analyze " + kSrc + "/scenarios/designs/inteco_hover.yaml --out " +
+                       (d / "hover").string(),
+                   out),
+            0)
+      << out;
+  EXPECT_EQ(out.find("paper s.7"), std::string::npos) << out;
+  EXPECT_EQ(out.find("paper's estimates"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(d / "hover" / "analysis.json"));
+  EXPECT_EQ(run("report " + (d / "hover").string() + " --no-figures --quiet"), 0);
 }
