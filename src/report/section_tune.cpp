@@ -44,6 +44,8 @@ void historyFiles(const fs::path& dir, const results::Manifest& m, std::vector<f
 std::string historyLabel(const std::string& name) {
   std::vector<std::string> parts;
   for (const auto& p : fs::path(name)) parts.push_back(p.string());
+  const std::string last = parts.back();
+  if (last.rfind("history_", 0) == 0) return last.substr(8);  // history_<tuner>_seed<k>
   if (parts.size() <= 1) return "this campaign";
   parts.pop_back();                                                 // history
   if (parts.size() > 1 && parts.back() == "run") parts.pop_back();  // baselines/<name>/run

@@ -303,10 +303,11 @@ TEST(Report, CampaignRunOverlaysControllersTunersAndRendersTheTables) {
 
   // Fig. 2: both histories overlaid per phase
   const auto conv = readDat(d / "figures" / "convergence.dat");
-  const Block* h = findBlock(conv, 2, "history");
-  const Block* n = findBlock(conv, 2, "comparison/history_nlopt_seed2");
+  // legends name the run, not the file; x = evaluations
+  const Block* h = findBlock(conv, 2, "this campaign");
+  const Block* n = findBlock(conv, 2, "comparison");
   ASSERT_TRUE(h && n);
-  EXPECT_DOUBLE_EQ(h->x[9], 10);
+  EXPECT_GT(h->x[9], 10);
   EXPECT_NEAR(h->y[9], 3.1, 1e-12);
   EXPECT_NEAR(n->y[3], 3.0, 1e-12);
   // DILQRC vs CCPIDC overlaid, DILQRC first

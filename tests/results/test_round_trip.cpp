@@ -344,9 +344,12 @@ TEST(Tables, DataRoundTripsAndTablesMdIsRenderedFromIt) {
   EXPECT_NE(md.find("| horizontal | 0.997 | 1.43 | 11.12 | 14 | – | 175 |\n"), std::string::npos);
   EXPECT_NE(md.find("|---|---|---:|---:|---:|---:|---:|---:|\n"
                     "| DILQRC | horizontal | 2.28 | 1.22 | 12.00* | 1.83 | 0.16 | 0.48 |\n"
-                    "| CCPIDC (FAILED) | vertical | 1.90 | – | 4.51 | – | – | – |\n\n"),
+                    "| CCPIDC (FAILED) | vertical | (1.90) | – | (4.51) | – | (–) | – |\n\n"
+                    "> Rows marked FAILED or NOT A RESULT (numbers in parentheses) are not "
+                    "results"),
             std::string::npos)
       << md;
+  EXPECT_NE(md.find("> CCPIDC, vertical: the run failed.\n"), std::string::npos) << md;
   // the flat view for scripts
   const auto j = nlohmann::json::parse(slurp(d / "tables.json"));
   EXPECT_EQ(j["runs"][0]["st"].get<double>(), 12);
