@@ -305,9 +305,9 @@ TEST(Report, CampaignRunOverlaysControllersTunersAndRendersTheTables) {
   const auto conv = readDat(d / "figures" / "convergence.dat");
   // legends name the run, not the file; x = evaluations
   const Block* h = findBlock(conv, 2, "this campaign");
-  const Block* n = findBlock(conv, 2, "comparison");
+  const Block* n = findBlock(conv, 2, "nlopt_seed2");
   ASSERT_TRUE(h && n);
-  EXPECT_GT(h->x[9], 10);
+  EXPECT_DOUBLE_EQ(h->x[9], 500);
   EXPECT_NEAR(h->y[9], 3.1, 1e-12);
   EXPECT_NEAR(n->y[3], 3.0, 1e-12);
   // DILQRC vs CCPIDC overlaid, DILQRC first
