@@ -1,10 +1,11 @@
 // tras: the TRAS tuning workbench command line. Exit codes: 0 success, 2 bad input
 // (a malformed file, option or an infeasible request), 3 an output could not be written (disk
-// full, no permission), 1 internal error.
+// full, no permission), 4 a simulated run failed (cli/commands.hpp), 1 internal error.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/format.hpp"
 #include "util/error.hpp"
 
 int main(int argc, char** argv) {
@@ -13,7 +14,9 @@ int main(int argc, char** argv) {
       "tune (PSO/NLopt campaigns, the default one reproduces the paper), compare tuners,\n"
       "simulate, analyze designs, identify models from rig data, export and verify gain files,\n"
       "report runs; see README.md for the workflow.\n"
-      "Exit codes: 0 success, 2 bad input, 3 an output could not be written, 1 internal error."};
+      "Exit codes: 0 success, 2 bad input, 3 an output could not be written, 4 a simulated run\n"
+      "failed (end stop, non-finite state, rotor overspeed; its files are written), 1 internal\n"
+      "error, 130 interrupted."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "tras-workbench 0.1.0");
   std::function<int()> run;
@@ -27,6 +30,18 @@ int main(int argc, char** argv) {
   tras::cli::addExportCommand(app, run);
   tras::cli::addVerifyCommand(app, run);
   tras::cli::addReportCommand(app, run);
+  // A mistyped subcommand: CLI11 would only say that one is required.
+  if (argc >= 2 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+      known = known || sub->check_name(word);
+    if (!known) {
+      std::cerr << "error: '" << word << "' is not a tras subcommand"
+                << tras::cli::nearestSubcommand(app, word) << " (tras --help lists them)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -372,6 +372,7 @@ Uncertainty uncertainty(const Node& n, const std::string& file,
 
 CampaignFile loadCampaignFile(const std::string& file) {
   const Node root = Node::loadFile(file);
+  root.expectFormat("tras-campaign/1");
   root.allowOnly({"format", "name", "description", "scenarios", "controller", "mode", "search",
                   "objective", "tuner", "budget", "seed", "threads", "requirements", "uncertainty",
                   "assess"});
