@@ -4,14 +4,16 @@
 # into build/. Then, optionally:
 #   ./setup.sh --run    run the main job: the default tuning campaign (the paper reproduced)
 #   ./setup.sh --test   run the whole test suite (ctest)
+#   ./setup.sh --install  install tras, the runtime headers/libraries and tras-runtime.pc into
+#                         ${TRAS_PREFIX:-/usr/local} (cmake --install; tras on the PATH)
 set -euo pipefail
 cd "$(dirname "$0")"
 
 mode="${1:-}"
 case "$mode" in
-  ""|--run|--test) ;;
-  -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
-  *) echo "setup.sh: unknown option '$mode' (expected --run or --test)" >&2; exit 2 ;;
+  ""|--run|--test|--install) ;;
+  -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+  *) echo "setup.sh: unknown option '$mode' (expected --run, --test or --install)" >&2; exit 2 ;;
 esac
 
 # Exactly what the build and the tests use (see README "Dependencies").
@@ -24,7 +26,7 @@ packages=(
 # Only the test suite needs these (exported .m/.mat loaded in Octave; the HTML report opened in
 # headless Chromium); the tests skip with a message where they are absent.
 if [ "$mode" = "--test" ]; then
-  packages+=(octave:octave-cli chromium:chromium)
+  packages+=(octave:octave-cli octave-control chromium:chromium)
 fi
 missing=()
 for entry in "${packages[@]}"; do
@@ -48,4 +50,5 @@ cmake --build build -j"$jobs"
 case "$mode" in
   --run) ./build/tras tune scenarios/campaigns/paper.yaml ;;
   --test) ctest --test-dir build --output-on-failure -j"$jobs" ;;
+  --install) cmake --install build --prefix "${TRAS_PREFIX:-/usr/local}" ;;
 esac

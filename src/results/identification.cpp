@@ -149,8 +149,12 @@ DynamicRecord dynamicFrom(const json& jd) {
   for (const char* y : kOutputNames)
     if (jd.at("fit").contains(y)) {
       const json& f = jd["fit"][y];
-      OutputFit of{y, number(f, "estimation_pct"), number(f, "k_step_estimation_pct"),
-                   number(f, "validation_pct"), number(f, "k_step_validation_pct")};
+      OutputFit of;
+      of.output = y;
+      of.estimation_pct = number(f, "estimation_pct");
+      of.k_step_estimation_pct = number(f, "k_step_estimation_pct");
+      of.validation_pct = number(f, "validation_pct");
+      of.k_step_validation_pct = number(f, "k_step_validation_pct");
       if (f.contains("estimation_free_run_pct"))
         of.estimation_free_pct = number(f, "estimation_free_run_pct");
       if (f.contains("horizon_pct"))

@@ -21,8 +21,16 @@ std::unique_ptr<util::DirLock> prepareRunDir(const fs::path& dir, bool force,
   for (const auto& e : fs::directory_iterator(dir, ec))
     if (e.path().filename() != util::DirLock::kFileName) old.push_back(e.path());
   if (old.empty()) return lock;
+  // A tras run that stopped before its manifest (bad input found after the inputs were copied,
+  // a kill): only inputs/ and hidden temporaries. Replaceable with --force like a finished run.
+  bool unfinished = true;
+  for (const fs::path& p : old) {
+    const std::string n = p.filename().string();
+    unfinished = unfinished && (n == file::kInputs || n.starts_with("."));
+  }
   if (!force) {
-    std::string what = "holds files of another run";
+    std::string what = unfinished ? "holds an unfinished run (inputs/ but no manifest.json)"
+                                  : "holds files of another run";
     if (hasManifest(dir)) {
       try {
         const Manifest m = readManifest(dir);
@@ -36,7 +44,7 @@ std::unique_ptr<util::DirLock> prepareRunDir(const fs::path& dir, bool force,
                      what + "; pass --force to replace it, or choose another " + option +
                          " (runs are never mixed in one folder)");
   }
-  if (!hasManifest(dir))
+  if (!hasManifest(dir) && !unfinished)
     throw InputError(dir.string(), option,
                      "holds files but no manifest.json (not a tras run folder): --force removes "
                      "only tras runs; empty it yourself or choose another " +

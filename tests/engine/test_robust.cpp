@@ -245,7 +245,7 @@ TEST(Robust, BadSectionsAreRefused) {
   refused(
       "uncertainty:\n  models: 3\n  level: 0.9\n  parameters:\n    - {name: J_v, relative: 0.1}\n",
       "uncertainty.level", "only with aggregate: cvar");
-  refused("uncertainty:\n  models: 3\n  file: x.yaml\n", "uncertainty.file", "not read yet");
+  refused("uncertainty:\n  models: 3\n  file: x.yaml\n", "uncertainty.file", "x.yaml");
   refused(
       "uncertainty:\n  models: 3\n  parameters:\n    - {name: delay_samples, range: [0, 1.5]}\n",
       "uncertainty.parameters[0].range", "whole");
@@ -278,7 +278,7 @@ TEST(Robust, SamplesTheUncertaintyFileIdentificationWrites) {
     ASSERT_EQ(d.values.size(), 3u);
     const double z0 = (d.values[0].second - u.nominal[0]) / sj;
     const double z1 = (d.values[1].second - u.nominal[1]) / sk;
-    EXPECT_NEAR(z0, z1, 1e-9);  // the singular direction is kept exactly
+    EXPECT_NEAR(z0, z1, 1e-6);  // the singular direction is kept (to rounding of the factor)
     m0 += z0, v0 += z0 * z0, v2 += d.values[2].second * d.values[2].second;
   }
   EXPECT_NEAR(m0 / 200, 0, 3 / std::sqrt(200.0));

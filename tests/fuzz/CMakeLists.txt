@@ -28,6 +28,7 @@ function(tras_fuzz_harness exe target)
                                   ${PROJECT_SOURCE_DIR}/src/runtime/json.cpp
                                   ${PROJECT_SOURCE_DIR}/src/runtime/sha256.cpp)
     set_target_properties(${exe} PROPERTIES CXX_STANDARD 17)
+    target_link_libraries(${exe} PRIVATE tras_runtime_c)  # the stability check the loader uses
   elseif(target STREQUAL "identify")
     target_link_libraries(${exe} PRIVATE tras_identify)
   else()

@@ -82,6 +82,7 @@ TEST(IdentifyCli, SyntheticConfigRecoversTruthAndTheModelSimulates) {
 
 TEST(IdentifyCli, BadDataExitsTwoNamingTheFile) {
   const fs::path dir = fs::temp_directory_path() / "tras_identify_cli_bad";
+  fs::remove_all(dir);  // a folder left by an earlier run would be refused as another run
   fs::create_directories(dir);
   {
     std::ofstream d(dir / "bad.csv");
@@ -98,6 +99,17 @@ TEST(IdentifyCli, BadDataExitsTwoNamingTheFile) {
   const std::string msg = slurp(log);
   EXPECT_NE(msg.find("bad.csv"), std::string::npos) << msg;
   EXPECT_NE(msg.find("time, sample 11"), std::string::npos) << msg;
+  // The same again into the folder the failed run left (its inputs/, no manifest): refused as an
+  // unfinished run, and --force replaces it (the data error again, not a folder error).
+  EXPECT_EQ(
+      run("identify " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string(), log), 2);
+  if (fs::exists(dir / "out" / "inputs"))
+    EXPECT_NE(slurp(log).find("unfinished run"), std::string::npos) << slurp(log);
+  EXPECT_EQ(run("identify " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string() +
+                    " --force",
+                log),
+            2);
+  EXPECT_NE(slurp(log).find("time, sample 11"), std::string::npos) << slurp(log);
 }
 
 TEST(IdentifyCli, RealRigLogLayoutLoadsAndTheCutIsPrinted) {

@@ -232,7 +232,8 @@ TEST(Report, CampaignRunOverlaysControllersTunersAndRendersTheTables) {
             "{\"type\":\"header\",\"format\":\"tras-journal/1\",\"campaign\":\"paper_pso\","
             "\"file\":\"paper_pso.yaml\",\"hash\":\"0123456789abcdef\",\"tuner\":\"pso\","
             "\"seed\":1,\"budget\":100,\"mode\":\"decoupled\"}\n"
-            "{\"type\":\"eval\",\"status\":\"ok\"}\n{\"type\":\"eval\",\"status\":\"failed\"}\n");
+            "{\"type\":\"eval\",\"status\":\"ok\",\"cost\":3.1}\n"
+            "{\"type\":\"eval\",\"status\":\"failed\",\"cost\":1000}\n");
   results::BestRecord best{"paper_pso", "0123456789abcdef", "pso", "best_controller.yaml", 1, {},
                            {}};
   best.phases.push_back({"horizontal",

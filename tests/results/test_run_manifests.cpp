@@ -57,6 +57,7 @@ int checkRun(const fs::path& dir, const std::string& where) {
       continue;
     }
     if (!it->is_regular_file()) continue;
+    if (rel.filename().string().starts_with(".")) continue;  // the run lock, temporaries
     ++found;
     EXPECT_NE(std::find(m.files.begin(), m.files.end(), rel.generic_string()), m.files.end())
         << rel << " is not listed";
