@@ -134,14 +134,12 @@ CampaignContext prepareContext(const config::CampaignFile& c) {
   return ctx;
 }
 
-std::optional<AnyController> designCandidate(const ControllerSpec& c, std::string* failure,
-                                             const SharedDesigns* shared) {
+namespace {
+/// Runs a design stage; any exception becomes nullopt with its reason in `failure`.
+template <class F>
+std::optional<AnyController> guardedDesign(std::string* failure, F&& design) {
   try {
-    if (c.kind == ControllerSpec::Kind::Ccpidc && !c.ccpidc.valid()) {
-      if (failure) *failure = "invalid CCPIDC gains (non-finite, tf < 0 or Ts*Kb >= 2)";
-      return std::nullopt;
-    }
-    return buildController(c, false, shared).controller;
+    return design();
   } catch (const BuildError& e) {
     if (failure) *failure = e.key() + ": " + e.what();
   } catch (const std::exception& e) {
@@ -151,13 +149,25 @@ std::optional<AnyController> designCandidate(const ControllerSpec& c, std::strin
   }
   return std::nullopt;
 }
+}  // namespace
+
+std::optional<AnyController> designCandidate(const ControllerSpec& c, std::string* failure,
+                                             const SharedDesigns* shared) {
+  return guardedDesign(failure, [&]() -> std::optional<AnyController> {
+    if (c.kind == ControllerSpec::Kind::Ccpidc && !c.ccpidc.valid()) {
+      if (failure) *failure = "invalid CCPIDC gains (non-finite, tf < 0 or Ts*Kb >= 2)";
+      return std::nullopt;
+    }
+    return buildController(c, false, shared).controller;
+  });
+}
 
 std::optional<AnyController> designCandidate(const ControllerSpec& c, const CampaignContext& ctx,
                                              Phase phase, std::string* failure,
                                              RequirementScore* loops, const SharedDesigns* shared) {
   if (!ctx.requirements.loops()) return designCandidate(c, failure, shared);
   if (loops) *loops = uncheckable(ctx.requirements);
-  try {
+  return guardedDesign(failure, [&]() -> std::optional<AnyController> {
     if (c.kind == ControllerSpec::Kind::Ccpidc) {
       std::optional<AnyController> ctrl = designCandidate(c, failure);
       if (ctrl && ctx.ccpidc_model && loops) try {
@@ -173,14 +183,7 @@ std::optional<AnyController> designCandidate(const ControllerSpec& c, const Camp
       *loops = loopScore(analyzeSampledLoops(b, plane), ctx.requirements, plane);
     }
     return std::move(b.controller);
-  } catch (const BuildError& e) {
-    if (failure) *failure = e.key() + ": " + e.what();
-  } catch (const std::exception& e) {
-    if (failure) *failure = e.what();
-  } catch (...) {
-    if (failure) *failure = "unknown design failure";
-  }
-  return std::nullopt;
+  });
 }
 
 ScenarioScore scoreScenario(const PreparedScenario& s, const AnyController& controller,
