@@ -16,6 +16,7 @@
 #include "engine/loop_analysis.hpp"
 #include "engine/requirements.hpp"
 #include "results/journal.hpp"
+#include "step_fixture.hpp"
 #include "util/error.hpp"
 
 namespace fs = std::filesystem;
@@ -27,25 +28,8 @@ namespace {
 const std::string kSrc = TRAS_SOURCE_DIR;
 
 fs::path tmpDir() {
-  static const fs::path d = [] {
-    fs::path p = fs::temp_directory_path() / ("tras_requirements_test_" + std::to_string(getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    std::ofstream(p / "step8.yaml")
-        << "format: tras-scenario/1\nname: step8\nplant: {model: " << kSrc
-        << "/scenarios/models/inteco.yaml, integrator: dp5, "
-           "substeps: 1}\nTs: 0.01\nduration: 8\n"
-           "initial_state: {alpha_h: 0, alpha_v: 0}\n"
-           "reference:\n"
-           "  horizontal: {type: step, time: 0, initial: 0, final: "
-           "0.8}\n"
-           "  vertical: {type: step, time: 0, initial: 0, final: 0.3}\n"
-           "quantisation: {encoder_counts_per_turn: 4096}\n"
-           "actuator: {u_h: [-1, 1], u_v: [-1, 1]}\n"
-           "failure: {at_end_stop: true, max_rotor_rpm: 12000}\n"
-           "metrics: {settling_band: 0.05, settling: reference}\n";
-    return p;
-  }();
+  static const fs::path d =
+      test::stepScenarioDir("tras_requirements_test", {"step8", 8, "dp5", 0.8, 0.3, true});
   return d;
 }
 

@@ -16,6 +16,7 @@
 #include "engine/campaign.hpp"
 #include "engine/uncertainty.hpp"
 #include "results/journal.hpp"
+#include "step_fixture.hpp"
 #include "util/error.hpp"
 
 namespace fs = std::filesystem;
@@ -27,24 +28,8 @@ namespace {
 const std::string kSrc = TRAS_SOURCE_DIR;
 
 fs::path tmpDir() {
-  static const fs::path d = [] {
-    fs::path p = fs::temp_directory_path() / ("tras_robust_test_" + std::to_string(getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    std::ofstream(p / "step6.yaml")
-        << "format: tras-scenario/1\nname: step6\nplant: {model: " << kSrc
-        << "/scenarios/models/inteco.yaml, integrator: rk4, "
-           "substeps: 1}\nTs: 0.01\nduration: 6\n"
-           "initial_state: {alpha_h: 0, alpha_v: 0}\n"
-           "reference:\n"
-           "  horizontal: {type: step, time: 0, initial: 0, final: "
-           "0.5}\n"
-           "  vertical: {type: step, time: 0, initial: 0, final: 0.2}\n"
-           "actuator: {u_h: [-1, 1], u_v: [-1, 1]}\n"
-           "failure: {at_end_stop: true, max_rotor_rpm: 12000}\n"
-           "metrics: {settling_band: 0.05, settling: reference}\n";
-    return p;
-  }();
+  static const fs::path d =
+      test::stepScenarioDir("tras_robust_test", {"step6", 6, "rk4", 0.5, 0.2, false});
   return d;
 }
 
