@@ -24,6 +24,7 @@
 #include "sim/closed_loop.hpp"
 #include "sim/integrators.hpp"
 #include "tests/export/export_test_util.hpp"
+#include "tests/export/rig_loop.hpp"
 
 namespace {
 
@@ -151,22 +152,6 @@ class RigCCcpidc {
   tras_ccpidc c_;
 };
 
-template <class Rig>
-tras::sim::ClosedLoopTrace runRig(const tras::config::Scenario& s, Rig& rig) {
-  const tras::engine::PreparedScenario p = tras::engine::prepare(s, true);
-  tras::sim::ClosedLoopTrace tr;
-  std::visit(
-      [&](const auto& m) {
-        const auto& i = s.initial;
-        const auto x0 = m.stateFrom(i.alpha_h, i.omega_h, i.w_h, i.alpha_v, i.omega_v, i.w_v);
-        tras::sim::FixedStepper<std::decay_t<decltype(m)>> st(m, s.integrator.method,
-                                                              s.integrator.substeps);
-        tr = tras::sim::runClosedLoop(m, st, rig, p.inputs, p.options, x0);
-      },
-      s.model.model);
-  return tr;
-}
-
 /// Number of recorded doubles that differ bit for bit (u, u_sat, states, estimates); -1 if the
 /// lengths differ.
 long bitDifferences(const tras::sim::ClosedLoopTrace& a, const tras::sim::ClosedLoopTrace& b) {
@@ -205,11 +190,11 @@ TEST_P(CSil, CStepReproducesTheEngineTraceBitwise) {
     if (lr.file.controller == "ccpidc") {
       RigCCcpidc c(lr.file);
       ASSERT_EQ(c.status, TRAS_OK);
-      rig = runRig(s, c);
+      rig = tras::test::runRig(s, c);
     } else {
       RigCDilqrc c(lr.file);
       ASSERT_EQ(c.status, TRAS_OK) << tras_status_text(c.status);
-      rig = runRig(s, c);
+      rig = tras::test::runRig(s, c);
     }
     ASSERT_EQ(rig.failed, ev.trace.failed);
     ASSERT_GT(rig.t.size(), 100u);

@@ -16,6 +16,7 @@
 #include "sim/closed_loop.hpp"
 #include "sim/integrators.hpp"
 #include "tests/export/export_test_util.hpp"
+#include "tests/export/rig_loop.hpp"
 
 namespace {
 
@@ -116,23 +117,6 @@ class RigCcpidc {
   rt::Ccpidc c_;
 };
 
-/// Runs the scenario's closed loop with a rig controller (as engine::evaluate does).
-template <class Rig>
-tras::sim::ClosedLoopTrace runRig(const tras::config::Scenario& s, Rig& rig) {
-  const tras::engine::PreparedScenario p = tras::engine::prepare(s, true);
-  tras::sim::ClosedLoopTrace tr;
-  std::visit(
-      [&](const auto& m) {
-        const auto& i = s.initial;
-        const auto x0 = m.stateFrom(i.alpha_h, i.omega_h, i.w_h, i.alpha_v, i.omega_v, i.w_v);
-        tras::sim::FixedStepper<std::decay_t<decltype(m)>> st(m, s.integrator.method,
-                                                              s.integrator.substeps);
-        tr = tras::sim::runClosedLoop(m, st, rig, p.inputs, p.options, x0);
-      },
-      s.model.model);
-  return tr;
-}
-
 /// Largest |difference| over every recorded signal; -1 if the lengths differ.
 double maxDifference(const tras::sim::ClosedLoopTrace& a, const tras::sim::ClosedLoopTrace& b) {
   if (a.t.size() != b.t.size()) return -1;
@@ -180,27 +164,27 @@ TEST_P(Sil, RuntimeFromLoadedFileReproducesEngineTraceBitwise) {
     if (gs.gains.controller == "ccpidc") {
       RigCcpidc c(path);
       st = c.status;
-      rig = runRig(s, c);
+      rig = tras::test::runRig(s, c);
     } else if (gs.gains.structure == "coupled") {
       if (b[0].ny == 2) {
         RigCoupled<2> c(path);
-        st = c.status, rig = runRig(s, c);
+        st = c.status, rig = tras::test::runRig(s, c);
       } else {
         RigCoupled<4> c(path);
-        st = c.status, rig = runRig(s, c);
+        st = c.status, rig = tras::test::runRig(s, c);
       }
     } else if (b[0].ny == 1 && b[1].ny == 1) {
       RigDecoupled<1, 1> c(path);
-      st = c.status, rig = runRig(s, c);
+      st = c.status, rig = tras::test::runRig(s, c);
     } else if (b[0].ny == 1 && b[1].ny == 2) {
       RigDecoupled<1, 2> c(path);
-      st = c.status, rig = runRig(s, c);
+      st = c.status, rig = tras::test::runRig(s, c);
     } else if (b[0].ny == 2 && b[1].ny == 1) {
       RigDecoupled<2, 1> c(path);
-      st = c.status, rig = runRig(s, c);
+      st = c.status, rig = tras::test::runRig(s, c);
     } else if (b[0].ny == 2 && b[1].ny == 2) {
       RigDecoupled<2, 2> c(path);
-      st = c.status, rig = runRig(s, c);
+      st = c.status, rig = tras::test::runRig(s, c);
     } else {
       FAIL() << "unexpected output layout";
     }
@@ -230,7 +214,7 @@ TEST(SilControl, OneUlpChangeOfOneGainIsVisible) {
   const auto ev = tras::engine::evaluate(s, tras::engine::buildController(cf).controller);
   RigDecoupled<1, 1> c(path);
   ASSERT_TRUE(c.status.ok) << c.status.message();
-  const double d = maxDifference(ev.trace, runRig(s, c));
+  const double d = maxDifference(ev.trace, tras::test::runRig(s, c));
   EXPECT_GT(d, 0.0);
   std::filesystem::remove_all(dir);
 }
