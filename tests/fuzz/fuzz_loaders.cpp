@@ -65,7 +65,8 @@ const fs::path& scratch() {
   return root;
 }
 
-std::string writeInput(const char* sub, const char* name, const std::uint8_t* d, std::size_t n) {
+[[maybe_unused]] std::string writeInput(const char* sub, const char* name, const std::uint8_t* d,
+                                        std::size_t n) {
   const fs::path p = scratch() / sub / name;
   std::ofstream(p, std::ios::binary | std::ios::trunc)
       .write(reinterpret_cast<const char*>(d), static_cast<std::streamsize>(n));

@@ -103,8 +103,8 @@ TEST(IdentifyCli, BadDataExitsTwoNamingTheFile) {
   // unfinished run, and --force replaces it (the data error again, not a folder error).
   EXPECT_EQ(
       run("identify " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string(), log), 2);
-  if (fs::exists(dir / "out" / "inputs"))
-    EXPECT_NE(slurp(log).find("unfinished run"), std::string::npos) << slurp(log);
+  ASSERT_TRUE(fs::exists(dir / "out" / "inputs"));  // the failed run copied its inputs first
+  EXPECT_NE(slurp(log).find("unfinished run"), std::string::npos) << slurp(log);
   EXPECT_EQ(run("identify " + (dir / "bad.yaml").string() + " --out " + (dir / "out").string() +
                     " --force",
                 log),
