@@ -1,7 +1,6 @@
 #include "engine/robust_spread.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -31,8 +30,6 @@ namespace {
 json spreadJson(const Spread& s) {
   return {{"median", s.median}, {"worst", s.worst}, {"min", s.min}, {"mean", s.mean}};
 }
-
-void writeFile(const fs::path& p, const std::string& text) { util::writeFileAtomic(p, text); }
 
 }  // namespace
 
@@ -90,8 +87,8 @@ void writeRobustSpread(const fs::path& dir, const config::CampaignFile& c,
         {{"label", controllers[i].first}, {"cost_both_planes", cost}, {"scenarios", per}});
   }
   out["controllers"] = ctrls;
-  writeFile(dir / "robust.csv", csv.str());
-  writeFile(dir / "robust.json", out.dump(2) + "\n");
+  util::writeFileAtomic(dir / "robust.csv", csv.str());
+  util::writeFileAtomic(dir / "robust.json", out.dump(2) + "\n");
 }
 
 }  // namespace tras::engine
