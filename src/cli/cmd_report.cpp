@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/format.hpp"
+#include "report/dashboard.hpp"
 #include "report/report.hpp"
 #include "util/error.hpp"
 
@@ -17,9 +18,22 @@ struct Options {
   std::string formats = "png,svg";
   bool no_figures = false;
   bool quiet = false;
+  bool dashboard_only = false;
 };
 
+int dashboard(const Options& o) {
+  const tras::report::DashboardResult d = tras::report::writeDashboard(o.dir);
+  if (!o.quiet) {
+    for (const auto& n : d.notes) std::printf("  note: %s\n", n.c_str());
+    std::printf("  wrote %s (%s, %s%s)\n", d.file.c_str(),
+                counted(d.evaluations, "evaluation").c_str(), counted(d.runs, "response run").c_str(),
+                d.front_points ? (", Pareto front of " + std::to_string(d.front_points)).c_str() : "");
+  }
+  return 0;
+}
+
 int report(const Options& o) {
+  if (o.dashboard_only) return dashboard(o);
   tras::report::ReportOptions ro;
   ro.figures = !o.no_figures;
   ro.png = ro.svg = false;
@@ -48,6 +62,7 @@ int report(const Options& o) {
                   counted(images, "image file").c_str(), o.dir.c_str(),
                   r.gnuplot_found ? "" : " (gnuplot missing: scripts only)");
     std::printf("  wrote %s and %s\n", r.markdown.c_str(), r.html.c_str());
+    if (!r.dashboard.empty()) std::printf("  wrote %s\n", r.dashboard.c_str());
   }
   return 0;
 }
@@ -72,6 +87,9 @@ void addReportCommand(CLI::App& app, std::function<int()>& run) {
   c->add_flag("--no-figures", o.no_figures, "tables only: do not run gnuplot");
   c->add_option("--format", o.formats, "figure formats: png, svg or png,svg (default)");
   c->add_flag("--quiet,-q", o.quiet, "print nothing but errors");
+  c->add_flag("--dashboard", o.dashboard_only,
+              "tune runs: write only dashboard.html (interactive, offline; also written with "
+              "every report of a tune run)");
   c->footer(
       "gnuplot: the executable in $TRAS_GNUPLOT, else `gnuplot` on the PATH (pngcairo terminal,\n"
       "else png). Exit codes: 0 written, 2 not a run directory or a bad option, 3 an output could "

@@ -38,6 +38,7 @@ void writeRunReport(const std::string& run_dir, bool quiet) {
       std::printf("  report: %s (%s%s)\n", r.html.c_str(),
                   counted(r.figures.size(), "figure").c_str(),
                   r.gnuplot_found ? "" : "; gnuplot not found: tables only");
+    if (!quiet && !r.dashboard.empty()) std::printf("  dashboard: %s\n", r.dashboard.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "warning: report not written: %s\n", e.what());
   }

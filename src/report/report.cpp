@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "report/context.hpp"
+#include "report/dashboard.hpp"
 #include "results/names.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -108,6 +109,19 @@ void sections(Ctx& c) {
   }
 }
 
+/// dashboard.html beside the report, linked from it; a failure is a note.
+void dashboard(Ctx& c) {
+  try {
+    const DashboardResult d = writeDashboard(c.dir.string());
+    c.res.dashboard = d.file;
+    c.doc.paragraph("Interactive dashboard (history, parallel coordinates, slices, cost per "
+                    "scenario, feasibility, Pareto front, responses): [" +
+                    std::string(rf::kDashboardHtml) + "](" + rf::kDashboardHtml + ").");
+  } catch (const InputError& e) {  // a WriteError propagates (exit 3)
+    c.note(std::string("dashboard.html not written: ") + e.what());
+  }
+}
+
 void appendix(Ctx& c) {
   if (c.appendix.empty()) return;
   c.doc.heading(2, "Input files");
@@ -155,6 +169,7 @@ ReportResult writeReport(const std::string& run_dir, const ReportOptions& option
                   " by `tras report`. Angles in rad, rotor speeds in rpm, controls normalised "
                   "(±1 = ±24 V), time in s.");
   figuresNote(c);
+  if (c.manifest.kind == RunKind::Tune && c.opt.dashboard) dashboard(c);
   sections(c);
   appendix(c);
   c.res.markdown = (c.dir / rf::kReportMd).string();

@@ -2,7 +2,7 @@
 // Run reports: reads a run directory through src/results (its manifest.json names the kind:
 // simulate, tune, analyze, identify, compare), draws its figures with gnuplot (scripts and data
 // kept in RUN_DIR/figures/) and writes report.md and a self-contained report.html (figures
-// embedded, no external references) into it.
+// embedded, no external references) into it; for a tune run also the interactive dashboard.html.
 #include <string>
 #include <vector>
 
@@ -14,6 +14,7 @@ struct ReportOptions {
   bool png = true;      ///< write PNG figures (pngcairo, else png terminal)
   bool svg = true;      ///< write SVG figures
   std::string gnuplot;  ///< gnuplot executable (PATH lookup); "": $TRAS_GNUPLOT, else gnuplot
+  bool dashboard = true;  ///< tune runs: also write dashboard.html (report/dashboard.hpp)
 };
 
 /// One figure written (paths absolute or relative as run_dir was given).
@@ -28,6 +29,7 @@ struct ReportResult {
   std::vector<std::string> kinds;   ///< closed-loop, open-loop, campaign (+ analysis), analysis,
                                     ///< identification, comparison
   std::string markdown, html;       ///< report.md and report.html paths
+  std::string dashboard;            ///< dashboard.html of a tune run ("" if not written)
   std::vector<FigureFile> figures;  ///< figures drawn (empty without gnuplot)
   bool gnuplot_found = false;       ///< a usable gnuplot was found
   std::vector<std::string> notes;   ///< missing files, failed figures, what was skipped

@@ -51,6 +51,7 @@ inline constexpr const char* kCompareMd = "table.md";
 inline constexpr const char* kCompareRuns = "runs";
 inline constexpr const char* kReportMd = "report.md";  ///< written by tras report, not listed
 inline constexpr const char* kReportHtml = "report.html";
+inline constexpr const char* kDashboardHtml = "dashboard.html";  ///< tune runs, tras report
 inline constexpr const char* kFigures = "figures";
 }  // namespace file
 
