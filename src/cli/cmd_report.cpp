@@ -25,9 +25,10 @@ int dashboard(const Options& o) {
   const tras::report::DashboardResult d = tras::report::writeDashboard(o.dir);
   if (!o.quiet) {
     for (const auto& n : d.notes) std::printf("  note: %s\n", n.c_str());
-    std::printf("  wrote %s (%s, %s%s)\n", d.file.c_str(),
-                counted(d.evaluations, "evaluation").c_str(), counted(d.runs, "response run").c_str(),
-                d.front_points ? (", Pareto front of " + std::to_string(d.front_points)).c_str() : "");
+    std::printf(
+        "  wrote %s (%s, %s%s)\n", d.file.c_str(), counted(d.evaluations, "evaluation").c_str(),
+        counted(d.runs, "response run").c_str(),
+        d.front_points ? (", Pareto front of " + std::to_string(d.front_points)).c_str() : "");
   }
   return 0;
 }

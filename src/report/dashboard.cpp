@@ -56,8 +56,10 @@ std::string page(const std::string& title, const std::string& data) {
                   "Hover a mark for its parameters.</span></div>\n";
   for (const View& v : kViews)
     h += std::string("<section id=\"view-") + v.id + "\">\n<h2>" + v.title +
-         "</h2>\n<p class=\"msg\">" + v.about + "</p>\n<div id=\"" + v.id + "\"></div>\n</section>\n";
-  h += "<div id=\"tip\"></div>\n<pre id=\"dash-status\">DASH-PENDING (the script did not run)</pre>\n"
+         "</h2>\n<p class=\"msg\">" + v.about + "</p>\n<div id=\"" + v.id +
+         "\"></div>\n</section>\n";
+  h += "<div id=\"tip\"></div>\n<pre id=\"dash-status\">DASH-PENDING (the script did not "
+       "run)</pre>\n"
        "<script type=\"application/json\" id=\"dash-data\">" +
        scriptSafe(data) + "</script>\n<script>\n" + detail::kDashboardScript +
        "</script>\n</body>\n</html>\n";
@@ -82,8 +84,8 @@ DashboardResult writeDashboard(const std::string& run_dir) {
   if (d["front"].is_object()) r.front_points = d["front"]["points"].size();
   if (d.contains("runs")) r.runs = d["runs"].size();
   for (const auto& n : d["notes"]) r.notes.push_back(n.get<std::string>());
-  const std::string title = "Dashboard: campaign " + d.value("campaign", std::string()) +
-                            ", run " + d.value("run", std::string());
+  const std::string title = "Dashboard: campaign " + d.value("campaign", std::string()) + ", run " +
+                            d.value("run", std::string());
   util::writeFileAtomic(r.file, page(title, d.dump()));
   return r;
 }

@@ -69,9 +69,8 @@ void journalPart(const fs::path& dir, json& d) {
   d["mode"] = h.mode;
   d["seed"] = h.seed;
   d["budget"] = h.budget;
-  json ev = {{"index", json::array()},     {"phase", json::array()},
-             {"iteration", json::array()}, {"cost", json::array()},
-             {"status", json::array()},    {"params", json::array()},
+  json ev = {{"index", json::array()},   {"phase", json::array()},  {"iteration", json::array()},
+             {"cost", json::array()},    {"status", json::array()}, {"params", json::array()},
              {"failure", json::object()}};
   json& params = d["parameters"];
   json& scen = d["scenarios"];
@@ -223,7 +222,8 @@ json runPart(const fs::path& run, const std::string& label, json& notes) {
   for (const char* col : {"t", "r_h", "r_v", "alpha_h", "alpha_v"})
     if (tr->has(col)) r[col] = sampled(tr->numbers(col), step);
   for (const char* p : {"h", "v"}) {
-    const std::string plant = std::string("u_") + p + "_plant", sat = std::string("u_") + p + "_sat";
+    const std::string plant = std::string("u_") + p + "_plant",
+                      sat = std::string("u_") + p + "_sat";
     const std::string col = tr->has(plant) ? plant : sat;
     if (tr->has(col)) r[std::string("u_") + p] = sampled(tr->numbers(col), step);
   }
@@ -251,8 +251,7 @@ void runsPart(const fs::path& dir, json& d) {
   for (const auto& r : subdirs(dir / rf::kBestRuns))
     runs.emplace_back(r, std::string(rf::kBestRuns) + "/" + r.filename().string());
   for (const auto& s : subdirs(dir / rf::kEvaluation))
-    for (const auto& r : subdirs(s))
-      runs.emplace_back(r, rel(r, dir));
+    for (const auto& r : subdirs(s)) runs.emplace_back(r, rel(r, dir));
   json out = json::array();
   for (const auto& [path, label] : runs) {
     if (!fs::exists(path / rf::kTraces)) continue;
@@ -303,7 +302,8 @@ void frontPart(const fs::path& dir, json& d) {
     points.push_back({{"x", xv}, {"f", fv}, {"violation", num(numberOr(p, "violation", 0.0))}});
   }
   long long picked = -1;
-  if (f.contains("picked") && f["picked"].is_number_integer()) picked = f["picked"].get<long long>();
+  if (f.contains("picked") && f["picked"].is_number_integer())
+    picked = f["picked"].get<long long>();
   if (picked >= static_cast<long long>(points.size()))
     throw InputError(where, "picked", "expected an index into points");
   d["front"] = {{"objectives", objectives},
@@ -335,11 +335,16 @@ json dashboardData(const std::string& run_dir) {
             {"notes", json::array()},
             {"front", nullptr},
             {"tables", json::array()}};
-  part("the journal", [&] { journalPart(dir, d); }, d);
-  part("best.json", [&] { bestPart(dir, d); }, d);
-  part("tables.json", [&] { tablesPart(dir, d); }, d);
-  part("the responses", [&] { runsPart(dir, d); }, d);
-  part("front.json", [&] { frontPart(dir, d); }, d);
+  part(
+      "the journal", [&] { journalPart(dir, d); }, d);
+  part(
+      "best.json", [&] { bestPart(dir, d); }, d);
+  part(
+      "tables.json", [&] { tablesPart(dir, d); }, d);
+  part(
+      "the responses", [&] { runsPart(dir, d); }, d);
+  part(
+      "front.json", [&] { frontPart(dir, d); }, d);
   return d;
 }
 

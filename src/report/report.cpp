@@ -114,9 +114,10 @@ void dashboard(Ctx& c) {
   try {
     const DashboardResult d = writeDashboard(c.dir.string());
     c.res.dashboard = d.file;
-    c.doc.paragraph("Interactive dashboard (history, parallel coordinates, slices, cost per "
-                    "scenario, feasibility, Pareto front, responses): [" +
-                    std::string(rf::kDashboardHtml) + "](" + rf::kDashboardHtml + ").");
+    c.doc.paragraph(
+        "Interactive dashboard (history, parallel coordinates, slices, cost per "
+        "scenario, feasibility, Pareto front, responses): [" +
+        std::string(rf::kDashboardHtml) + "](" + rf::kDashboardHtml + ").");
   } catch (const InputError& e) {  // a WriteError propagates (exit 3)
     c.note(std::string("dashboard.html not written: ") + e.what());
   }

@@ -10,10 +10,10 @@ namespace tras::report {
 
 /// What to produce.
 struct ReportOptions {
-  bool figures = true;  ///< false: tables only (no gnuplot run)
-  bool png = true;      ///< write PNG figures (pngcairo, else png terminal)
-  bool svg = true;      ///< write SVG figures
-  std::string gnuplot;  ///< gnuplot executable (PATH lookup); "": $TRAS_GNUPLOT, else gnuplot
+  bool figures = true;    ///< false: tables only (no gnuplot run)
+  bool png = true;        ///< write PNG figures (pngcairo, else png terminal)
+  bool svg = true;        ///< write SVG figures
+  std::string gnuplot;    ///< gnuplot executable (PATH lookup); "": $TRAS_GNUPLOT, else gnuplot
   bool dashboard = true;  ///< tune runs: also write dashboard.html (report/dashboard.hpp)
 };
 

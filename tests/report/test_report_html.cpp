@@ -12,31 +12,13 @@
 #include <regex>
 
 #include "report/report.hpp"
+#include "tests/report/chromium.hpp"
 #include "tests/report/fixtures.hpp"
 #include "tests/report/images.hpp"
 
 namespace tras::report {
 namespace {
 using namespace tras::report::test;
-
-std::string chromium() {
-  for (const char* c : {"chromium", "chromium-browser", "google-chrome"}) {
-    const std::string cmd = std::string("command -v ") + c + " > /dev/null 2>&1";
-    if (std::system(cmd.c_str()) == 0) return c;
-  }
-  return "";
-}
-
-/// Runs headless Chromium on `url` with extra arguments; stdout and stderr to files.
-int runChromium(const std::string& exe, const fs::path& work, const std::string& args,
-                const std::string& url, const fs::path& out, const fs::path& err) {
-  const std::string cmd = "timeout 90 " + exe +
-                          " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run"
-                          " --disable-extensions --hide-scrollbars --user-data-dir=" +
-                          (work / "profile").string() + " " + args + " '" + url + "' > '" +
-                          out.string() + "' 2> '" + err.string() + "'";
-  return std::system(cmd.c_str());
-}
 
 const char* kProbe = R"(<script>
 window.__trasErrors = [];
