@@ -528,7 +528,7 @@
     $('dash-status').textContent = 'DASH-OK evaluations=' + N + ' history=' + count('#history .mk') +
       ' best_lines=' + count('#history .best') + ' parcoords=' + count('#parcoords .ln') + ' axes=' + count('#parcoords .brush') +
       ' slices=' + count('#slices svg') + ' slice_marks=' + count('#slices .mk') + ' bars=' + count('#breakdown .bar') +
-      ' feasibility=' + count('#feasibility .seg') + ' front=' + count('#front .fp') + ' picked=' + count('#front .picked') +
+      ' feasibility=' + count('#feasibility rect.seg') + ' front=' + count('#front .fp') + ' picked=' + count('#front .picked') +
       ' runs=' + count('#responses .resp') / 4 + ' traces=' + count('#responses path.out') + ' tables=' + count('#tables table');
   } catch (e) {
     $('dash-status').textContent = 'DASH-ERROR ' + e.message;

@@ -257,11 +257,11 @@ Opened openDashboard(const std::string& exe, const fs::path& d) {
   EXPECT_EQ(rc, 0) << o.log;
   o.dom = slurp(d / "dom.html");
   std::smatch m;
-  if (std::regex_search(o.dom, m, std::regex("DASH-OK ([^<]*)")))
+  if (std::regex_search(o.dom, m, std::regex("id=\"dash-status\">DASH-OK ([^<]*)")))
     o.status = keyValues(m[1]);
   else
     ADD_FAILURE() << "no DASH-OK status: " << o.dom.substr(o.dom.find("dash-status"), 300);
-  if (std::regex_search(o.dom, m, std::regex("PROBE ([^<]*)")))
+  if (std::regex_search(o.dom, m, std::regex("id=\"probe\">PROBE ([^<]*)")))
     o.probe = keyValues(m[1]);
   else
     ADD_FAILURE() << "no probe output";
@@ -295,11 +295,18 @@ TEST(DashboardHtml, OpensInHeadlessChromiumWithEveryView) {
     EXPECT_EQ(s.at("traces"), "4");  // 2 runs x 2 planes
     EXPECT_EQ(s.at("tables"), "0");  // no tables.json
     // failed and infeasible evaluations drawn distinctly (in the DOM as classes)
-    const std::string hist = o.dom.substr(o.dom.find("id=\"history\""));
-    EXPECT_EQ(
-        std::distance(std::sregex_iterator(hist.begin(), hist.end(), std::regex("class=\"mk fail")),
-                      std::sregex_iterator()),
-        2);
+    const auto h0 = o.dom.find("id=\"history\""), h1 = o.dom.find("id=\"view-parcoords\"");
+    ASSERT_LT(h0, h1);
+    const std::string hist = o.dom.substr(h0, h1 - h0);
+    std::size_t fails = 0, infeas = 0;
+    for (auto p = hist.find("class=\"mk fail"); p != std::string::npos;
+         p = hist.find("class=\"mk fail", p + 1))
+      ++fails;
+    for (auto p = hist.find("class=\"mk infeas"); p != std::string::npos;
+         p = hist.find("class=\"mk infeas", p + 1))
+      ++infeas;
+    EXPECT_EQ(fails, 2u);
+    EXPECT_EQ(infeas, 1u);
     EXPECT_NE(o.dom.find("No front.json in this run"), std::string::npos);
     EXPECT_NE(o.dom.find("No assessment (tables.json) in this run"), std::string::npos);
     // interaction: hover a failed point (tooltip with its failure, its breakdown added, marked
