@@ -39,7 +39,8 @@
     }
     if (lo > hi) return log ? [1, 10] : [0, 1];
     if (lo === hi) return log ? [lo / 2, hi * 2] : [lo - (Math.abs(lo) || 1) * 0.5, hi + (Math.abs(hi) || 1) * 0.5];
-    return [lo, hi];
+    if (log) { var f = Math.pow(hi / lo, 0.04); return [lo / f, hi * f]; }
+    return [lo - 0.04 * (hi - lo), hi + 0.04 * (hi - lo)];
   }
   function scale(dom, r0, r1, log) {
     var d0 = log ? Math.log10(dom[0]) : dom[0], d1 = log ? Math.log10(dom[1]) : dom[1];
@@ -95,8 +96,8 @@
       return '<path class="mk fail" data-i="' + i + '" d="M' + (x - 3) + ' ' + (fy - 3) + 'L' + (x + 3) + ' ' + (fy + 3) +
         'M' + (x - 3) + ' ' + (fy + 3) + 'L' + (x + 3) + ' ' + (fy - 3) + '"/>';
     }
-    if (k === 'infeas') return '<circle class="mk infeas" data-i="' + i + '" cx="' + x + '" cy="' + y + '" r="2.6"/>';
-    return '<circle class="mk ok" data-i="' + i + '" cx="' + x + '" cy="' + y + '" r="2.4" fill="' + colour + '"/>';
+    if (k === 'infeas') return '<circle class="mk infeas" data-i="' + i + '" cx="' + x + '" cy="' + y + '" r="3.2"/>';
+    return '<circle class="mk ok" data-i="' + i + '" cx="' + x + '" cy="' + y + '" r="3" fill="' + colour + '"/>';
   }
   function costScale(y0, y1) {
     var c = [];
@@ -173,7 +174,7 @@
   function viewParcoords() {
     var el = $('parcoords');
     if (!N || !P) { el.innerHTML = '<p class="msg">No parameters in the journal.</p>'; return; }
-    var axesN = P + 1, w = Math.max(600, 130 * axesN), h = 360, l = 50, r = 50, t = 30, b = 30;
+    var axesN = P + 1, w = Math.max(600, 150 * axesN), h = 380, l = 90, r = 60, t = 44, b = 30;
     var gap = (w - l - r) / Math.max(1, axesN - 1), sc = [], k, s = '';
     for (k = 0; k < P; ++k) sc.push(scale(extent(E.params[k] || [], PLOG[k]), h - b, t, PLOG[k]));
     var cs = costScale(h - b, t + FAILBAND + 4);
@@ -192,7 +193,7 @@
       ticks(sc[k]).forEach(function (tv) {
         s += '<text x="' + (x - 4) + '" y="' + (sc[k](tv) + 4) + '" text-anchor="end">' + fmt(tv) + '</text>';
       });
-      s += '<text x="' + x + '" y="' + (t - 10) + '" text-anchor="middle">' + esc(name) + '</text></g>';
+      s += '<text x="' + x + '" y="' + (t - (k % 2 ? 24 : 10)) + '" text-anchor="middle">' + esc(name) + '</text></g>';
       if (k < P) {
         var br = S.brush[k];
         if (br) {

@@ -317,6 +317,7 @@ TEST(DashboardHtml, OpensInHeadlessChromiumWithEveryView) {
     const int dim = std::stoi(o.probe.at("dim"));
     EXPECT_GT(dim, 4);  // the vertical phase (no Q11) and the low-Q11 ones
     EXPECT_LT(dim, 12);
+    EXPECT_EQ(o.probe.at("filter"), "[" + std::to_string(12 - dim));  // "[K of 12 ..."
   }
   // 2. A campaign with a front and an assessment.
   {
