@@ -237,7 +237,7 @@ TEST(Cli, TuneMissingCampaignIsBadInput) {
 
 // The deployment path end to end: tune → export all four formats → verify accepts them and
 // refuses tampered copies; the safety thresholds refuse (exit 2) unless --force; the report is
-// written at the end of `tune` unless --no-report.
+// written at the end of `tune` unless --no-report, with the campaign dashboard.
 TEST(Cli, TuneExportVerifyRoundTrip) {
   const fs::path campaign = tinyCampaign("pso");
   const fs::path out = campaign.parent_path() / "results_export";
@@ -250,6 +250,14 @@ TEST(Cli, TuneExportVerifyRoundTrip) {
       run("tune " + campaign.string() + " --quiet --no-report --out " + out.string() + " --run e2"),
       0);
   EXPECT_FALSE(fs::exists(out / "tiny_pso" / "e2" / "report.html"));
+  // the campaign dashboard: beside the report, and alone with `report --dashboard` (only tune
+  // runs: another run's folder is bad input)
+  EXPECT_TRUE(fs::exists(run_dir / "dashboard.html"));
+  EXPECT_FALSE(fs::exists(out / "tiny_pso" / "e2" / "dashboard.html"));
+  ASSERT_EQ(run("report " + (out / "tiny_pso" / "e2").string() + " --dashboard --quiet"), 0);
+  EXPECT_TRUE(fs::exists(out / "tiny_pso" / "e2" / "dashboard.html"));
+  EXPECT_FALSE(fs::exists(out / "tiny_pso" / "e2" / "report.html"));
+  EXPECT_EQ(run("report " + (run_dir / "best" / "step10").string() + " --dashboard --quiet"), 2);
 
   const fs::path gains = out / "gains";
   ASSERT_EQ(
