@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "report/context.hpp"
 #include "report/dashboard_assets.hpp"
 #include "report/document.hpp"
@@ -77,7 +79,8 @@ DashboardResult writeDashboard(const std::string& run_dir) {
     throw InputError(run_dir, rf::kManifest,
                      "expected a tune run (manifest kind \"tune\"): the dashboard shows a "
                      "campaign's evaluations");
-  const nlohmann::json d = dashboardData(run_dir);
+  const std::string data = dashboardData(run_dir);
+  const nlohmann::json d = nlohmann::json::parse(data);  // for the counts reported
   DashboardResult r;
   r.file = (dir / rf::kDashboardHtml).string();
   if (d.contains("evals")) r.evaluations = d["evals"].value("n", std::size_t{0});
@@ -86,7 +89,7 @@ DashboardResult writeDashboard(const std::string& run_dir) {
   for (const auto& n : d["notes"]) r.notes.push_back(n.get<std::string>());
   const std::string title = "Dashboard: campaign " + d.value("campaign", std::string()) + ", run " +
                             d.value("run", std::string());
-  util::writeFileAtomic(r.file, page(title, d.dump()));
+  util::writeFileAtomic(r.file, page(title, data));
   return r;
 }
 

@@ -7,14 +7,13 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 namespace tras::report {
 
-/// The data the dashboard shows (tras-dashboard/1), read from a tune run directory through
-/// src/results: journal, best.json, history.csv, tables.json, best/ and evaluation/ runs (traces
-/// downsampled to at most kDashboardTracePoints samples), front.json. Missing parts are notes.
-nlohmann::json dashboardData(const std::string& run_dir);
+/// The data the dashboard shows (tras-dashboard/1) as compact JSON text, read from a tune run
+/// directory through src/results: journal, best.json, tables.json, best/ and evaluation/ runs
+/// (traces downsampled to at most kDashboardTracePoints samples), front.json. Missing or
+/// unreadable parts are notes ("notes" array).
+std::string dashboardData(const std::string& run_dir);
 inline constexpr std::size_t kDashboardTracePoints = 1000;
 
 struct DashboardResult {

@@ -325,7 +325,7 @@ void part(const char* what, F&& f, json& d) {
 
 }  // namespace
 
-json dashboardData(const std::string& run_dir) {
+std::string dashboardData(const std::string& run_dir) {
   const fs::path dir(run_dir);
   json d = {{"format", "tras-dashboard/1"},
             {"run", dir.filename().string()},
@@ -345,7 +345,7 @@ json dashboardData(const std::string& run_dir) {
       "the responses", [&] { runsPart(dir, d); }, d);
   part(
       "front.json", [&] { frontPart(dir, d); }, d);
-  return d;
+  return d.dump();
 }
 
 }  // namespace tras::report

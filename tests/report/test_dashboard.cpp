@@ -7,6 +7,8 @@
 #include <cmath>
 #include <regex>
 
+#include <nlohmann/json.hpp>
+
 #include "report/dashboard.hpp"
 #include "report/report.hpp"
 #include "results/tables.hpp"
@@ -107,7 +109,7 @@ fs::path writeTuneRun(const std::string& name, bool front, bool tables) {
 
 TEST(Dashboard, DataComesFromTheRunFilesColumnWise) {
   const fs::path d = writeTuneRun("dash-data", true, true);
-  const json j = dashboardData(d.string());
+  const json j = json::parse(dashboardData(d.string()));
   EXPECT_EQ(j["format"], "tras-dashboard/1");
   EXPECT_EQ(j["tuner"], "pso");
   EXPECT_EQ(j["seed"], 7);
