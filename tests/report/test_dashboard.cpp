@@ -224,6 +224,11 @@ window.addEventListener('load', function () {
     document.dispatchEvent(new MouseEvent('mouseup', {bubbles: true, clientX: r.left + 5, clientY: r.top + r.height * 0.5}));
     out.push('dim=' + document.querySelectorAll('#parcoords .ln.dim').length);
     out.push('filter=[' + document.getElementById('filter').textContent + ']');
+    var lg = document.getElementById('logscale');
+    lg.checked = true;
+    lg.dispatchEvent(new Event('change'));
+    out.push('log_history=' + document.querySelectorAll('#history .mk').length);
+    out.push('log_axis=' + (document.querySelector('#history svg').textContent.indexOf('cost (log)') >= 0 ? 1 : 0));
   } catch (e) { window.__errors.push('probe: ' + e.message); }
   var p = document.createElement('pre');
   p.id = 'probe';
@@ -320,6 +325,9 @@ TEST(DashboardHtml, OpensInHeadlessChromiumWithEveryView) {
     EXPECT_GT(dim, 4);  // the vertical phase (no Q11) and the low-Q11 ones
     EXPECT_LT(dim, 12);
     EXPECT_EQ(o.probe.at("filter"), "[" + std::to_string(12 - dim));  // "[K of 12 ..."
+    // the log-scale toggle redraws the cost axes with every mark
+    EXPECT_EQ(o.probe.at("log_history"), "12");
+    EXPECT_EQ(o.probe.at("log_axis"), "1");
   }
   // 2. A campaign with a front and an assessment.
   {
