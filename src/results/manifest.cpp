@@ -37,8 +37,8 @@ std::string utcIso() {
 
 bool isReportOutput(const fs::path& rel) {
   const std::string first = rel.begin()->string();
-  return first == file::kReportMd || first == file::kReportHtml ||
-         first == file::kDashboardHtml || first == file::kFigures || first == file::kManifest;
+  return first == file::kReportMd || first == file::kReportHtml || first == file::kDashboardHtml ||
+         first == file::kFigures || first == file::kManifest;
 }
 
 void listFiles(const fs::path& dir, Manifest& m) {
