@@ -18,6 +18,7 @@ void addAnalyzeCommand(CLI::App& app, std::function<int()>& run);
 void addTuneCommand(CLI::App& app, std::function<int()>& run);
 void addCompareCommand(CLI::App& app, std::function<int()>& run);
 void addIdentifyCommand(CLI::App& app, std::function<int()>& run);
+void addExciteCommand(CLI::App& app, std::function<int()>& run);
 void addExportCommand(CLI::App& app, std::function<int()>& run);
 void addVerifyCommand(CLI::App& app, std::function<int()>& run);
 void addReportCommand(CLI::App& app, std::function<int()>& run);

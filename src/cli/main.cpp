@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   tras::cli::addTuneCommand(app, run);
   tras::cli::addCompareCommand(app, run);
   tras::cli::addIdentifyCommand(app, run);
+  tras::cli::addExciteCommand(app, run);
   tras::cli::addExportCommand(app, run);
   tras::cli::addVerifyCommand(app, run);
   tras::cli::addReportCommand(app, run);

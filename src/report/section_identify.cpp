@@ -1,6 +1,7 @@
 // The identify section: identification.json rendered (static fits, dynamic estimates, fit
-// percentages), measured vs simulated outputs with residuals (fit_*.csv) and the static
-// characteristics (static_fit.csv).
+// percentages), measured vs simulated outputs with residuals (fit_*.csv), the k-step-ahead
+// predictions (kstep_*.csv) and the static characteristics (static_fit.csv).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -189,6 +190,66 @@ void fitSection(Ctx& c, const fs::path& file, const std::string& which) {
                   " data (`" + rel(file, c.dir) + "`).");
 }
 
+/// kstep_<which>.csv: per output the measurement and the k-step predictions of each horizon,
+/// with the fit % of each horizon recomputed from the file.
+void kStepSection(Ctx& c, const fs::path& file, const std::string& which) {
+  std::string err;
+  const auto t = readTable(file.string(), &err);
+  if (!t) {
+    c.note(err);
+    return;
+  }
+  const std::string hcol(results::kKStepHorizon), tcol(results::kFitTime);
+  std::vector<std::string> outs;
+  for (const char* y : results::kOutputNames)
+    if (t->has(y + std::string(results::kMeasSuffix)) &&
+        t->has(y + std::string(results::kPredSuffix)))
+      outs.push_back(y);
+  if (!t->has(hcol) || !t->has(tcol) || outs.empty()) {
+    c.note(codeSpan(rel(file, c.dir)) + ": expected the columns " + hcol + ", " + tcol +
+           " and <y>_meas/<y>_pred pairs");
+    return;
+  }
+  const auto hs = t->numbers(hcol), tt = t->numbers(tcol);
+  std::vector<double> horizons;
+  for (double h : hs)
+    if (std::isfinite(h) && std::find(horizons.begin(), horizons.end(), h) == horizons.end())
+      horizons.push_back(h);
+  FigureSpec f;
+  f.name = "kstep_" + which;
+  f.title = "Identification, " + which + " data: k-step-ahead predictions";
+  f.rows = static_cast<int>(outs.size()), f.cols = 1;
+  f.width = 1200, f.height = 280 * static_cast<int>(outs.size()) + 60;
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& y : outs) {
+    const auto m = t->numbers(y + std::string(results::kMeasSuffix));
+    const auto p = t->numbers(y + std::string(results::kPredSuffix));
+    const std::string unit = outputUnit(y);
+    Panel pn = makePanel(outputLabel(y) + ": measured and predicted k steps ahead", kTime,
+                         outputLabel(y) + " [" + unit + "]");
+    std::vector<std::string> row = {outputLabel(y), unit};
+    for (std::size_t h = 0; h < horizons.size(); ++h) {
+      std::vector<double> th, mh, ph;
+      for (std::size_t i = 0; i < hs.size(); ++i)
+        if (hs[i] == horizons[h]) th.push_back(tt[i]), mh.push_back(m[i]), ph.push_back(p[i]);
+      if (h == 0) pn.series.push_back({"measured", th, mh, "lines lw 1 lc rgb \"#7f7f7f\""});
+      pn.series.push_back(
+          {g(horizons[h]) + " s ahead", th, ph, lineStyle(static_cast<int>(h), 1.3)});
+      row.push_back(fmt(fitStats(mh, ph).fit, "%.1f"));
+    }
+    rows.push_back(std::move(row));
+    f.panels.push_back(std::move(pn));
+  }
+  std::vector<std::string> head = {"output", "unit"};
+  for (double h : horizons) head.push_back(g(h) + " s ahead [%]");
+  c.doc.table(head, rows,
+              "k-step-ahead fit on the " + which +
+                  " data (from each start, the model runs the horizon from a state derived "
+                  "causally from the data; fit = 100 (1 - |y - y_pred| / |y - mean y|))");
+  c.figure(f, "Measured outputs and their k-step-ahead predictions on the " + which + " data (`" +
+                  rel(file, c.dir) + "`).");
+}
+
 struct Characteristic {
   std::string name;
   std::vector<double> x, m, f, paper;
@@ -287,6 +348,12 @@ void identificationSection(Ctx& c) {
       c.note(codeSpan(std::string(f)) + " is missing");
     }
   }
+  for (const char* f : {rf::kKStepEstimation, rf::kKStepValidation})
+    if (fs::exists(c.dir / f)) {
+      const std::string which = f == rf::kKStepEstimation ? "estimation" : "validation";
+      c.doc.heading(3, "k-step-ahead predictions, " + which + " data");
+      kStepSection(c, c.dir / f, which);
+    }
   if (fs::exists(c.dir / rf::kStaticFit)) {
     c.doc.heading(3, "Static characteristics");
     staticFitSection(c, c.dir / rf::kStaticFit);

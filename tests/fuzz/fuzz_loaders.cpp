@@ -3,7 +3,7 @@
 //   model      config::loadModelString           design  config::loadDesignString
 //   scenario   config::loadScenario              campaign  config::loadCampaignFile
 //   controller config::loadControllerFile        identify  identify::loadIdentifyConfig
-//   csv        config::readCsv
+//   csv        config::readCsv                   excite    excite::loadExcitationSpec
 // Any input must end in a value or a tras::InputError (runtime: a Status), never a crash, a
 // sanitizer report, another exception or a huge allocation. File loaders read the input from a
 // scratch copy of scenarios/ (so relative model/scenario/design paths of the seeds resolve).
@@ -31,6 +31,9 @@
 #include "config/scenario.hpp"
 #if TRAS_FUZZ_TARGET_identify
 #include "identify/identify_config.hpp"
+#endif
+#if TRAS_FUZZ_TARGET_excite
+#include "excite/spec.hpp"
 #endif
 #endif
 
@@ -99,6 +102,8 @@ void one(const std::uint8_t* d, std::size_t n) {
     (void)tras::identify::loadIdentifyConfig(writeInput("identify", "fuzz_identify.yaml", d, n));
 #elif TRAS_FUZZ_TARGET_csv
     (void)tras::config::readCsv(writeInput("data", "fuzz.csv", d, n));
+#elif TRAS_FUZZ_TARGET_excite
+    (void)tras::excite::loadExcitationSpec(writeInput("excite", "fuzz_excite.yaml", d, n));
 #endif
   } catch (const tras::InputError&) {
   }

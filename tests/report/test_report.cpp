@@ -401,6 +401,44 @@ TEST(Report, IdentificationRunRendersItsRecordAndShowsFitsAndResiduals) {
   EXPECT_TRUE(decodePng(sf->images[0]).error.empty());
 }
 
+TEST(Report, IdentificationKStepPredictionsAreTabledAndPlotted) {
+  const fs::path d = freshDir("identify_kstep");
+  {
+    // Two horizons; the 0.1 s prediction is off by 0.01, the 0.5 s one by 0.02 (alternating).
+    std::ofstream f(d / "kstep_validation.csv");
+    f << "horizon_s,t,alpha_h_meas,alpha_h_pred,w_v_rpm_meas,w_v_rpm_pred\n";
+    for (double h : {0.1, 0.5})
+      for (int k = 0; k < 100; ++k) {
+        const double t = 10 + 0.05 * k, m = std::sin(t), e = (k % 2 ? 1 : -1) * (h < 0.2 ? 0.01 : 0.02);
+        f << h << "," << t << "," << m << "," << m + e << "," << 1000 + 10 * t << ","
+          << 1000 + 10 * t << "\n";
+      }
+  }
+  results::IdentificationRecord rec;
+  rec.config = "c.yaml", rec.name = "kstep", rec.base_model = "inteco.yaml";
+  rec.model_file = "model.yaml";
+  results::writeIdentification(d, rec);
+  writeManifest(d, results::RunKind::Identify, "kstep");
+  ReportOptions o;
+  o.svg = false;
+  const ReportResult r = writeReport(d.string(), o);
+  const std::string md = slurp(d / "report.md");
+  EXPECT_NE(md.find("k-step-ahead predictions, validation data"), std::string::npos) << md;
+  EXPECT_NE(md.find("| output | unit | 0.1 s ahead [%] | 0.5 s ahead [%] |"), std::string::npos)
+      << md;
+  // fit = 100 (1 - rms(e) / std(y)): the w_v prediction is exact.
+  EXPECT_NE(md.find("| ω_v | rpm | 100.0 | 100.0 |"), std::string::npos) << md;
+  if (!haveGnuplot()) GTEST_SKIP() << "gnuplot is not installed: figures not checked";
+  const auto dat = readDat(d / "figures" / "kstep_validation.dat");
+  const Block* b = findBlock(dat, 1, "0.5 s ahead");  // panel 1: alpha_h
+  ASSERT_TRUE(b);
+  ASSERT_EQ(b->y.size(), 100u);
+  EXPECT_NEAR(b->y[1] - std::sin(10.05), 0.02, 1e-5);
+  const FigureFile* kf = figure(r, "kstep_validation");
+  ASSERT_TRUE(kf);
+  ASSERT_EQ(kf->images.size(), 1u);
+}
+
 TEST(Report, OpenLoopRun) {
   const fs::path d = freshDir("openloop");
   {
