@@ -30,7 +30,7 @@ signals:
     band: [0, 0.02]          # [0 B], B a fraction of Nyquist: each bit held 1/B = 50 samples
     order: 7                 # register length (default: the shortest whose period covers the window)
     limits: [-0.3, 0.3]
-    rate_limit: 0.5
+    rate_limit: 1.0          # rad/s: a level change of 0.3 rad takes 30 of the 50 samples
   # chirp: {kind: chirp, offset, amplitude, f0_hz, f1_hz, sweep: linear | log}
   # constant: {kind: constant, offset}
 scenario:                    # the scenario that simulates the experiment (scenario.yaml)

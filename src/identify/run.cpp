@@ -276,10 +276,10 @@ double fitFrom(const Series& d, const std::vector<std::array<double, 4>>& y, int
 void writeKStepCsv(const std::string& path, const Series& d, const std::array<double, 4>& w,
                    const KStep& ks) {
   std::ostringstream f;
-  f << results::kKStepHorizon << "," << results::kFitTime;
+  f << "horizon_s," << results::kFitTime;
   for (int j = 0; j < 4; ++j)
     if (w[j] > 0)
-      f << "," << kOutNames[j] << results::kMeasSuffix << "," << kOutNames[j] << results::kPredSuffix;
+      f << "," << kOutNames[j] << results::kMeasSuffix << "," << kOutNames[j] << "_pred";
   f << "\n";
   for (std::size_t h = 0; h < ks.k.size(); ++h)
     for (std::size_t i = 0; i < ks.target[h].size(); ++i) {

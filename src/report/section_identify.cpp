@@ -15,6 +15,7 @@ namespace tras::report {
 namespace {
 namespace rf = results::file;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr const char* kPredSuffix = "_pred";  ///< kstep_*.csv: <y>_meas, <y>_pred
 
 std::string outputUnit(const std::string& y) {
   if (y.find("rpm") != std::string::npos || y.rfind("w_", 0) == 0) return "rpm";
@@ -199,11 +200,10 @@ void kStepSection(Ctx& c, const fs::path& file, const std::string& which) {
     c.note(err);
     return;
   }
-  const std::string hcol(results::kKStepHorizon), tcol(results::kFitTime);
+  const std::string hcol = "horizon_s", tcol(results::kFitTime);  // identify/run.cpp writes them
   std::vector<std::string> outs;
   for (const char* y : results::kOutputNames)
-    if (t->has(y + std::string(results::kMeasSuffix)) &&
-        t->has(y + std::string(results::kPredSuffix)))
+    if (t->has(y + std::string(results::kMeasSuffix)) && t->has(y + std::string(kPredSuffix)))
       outs.push_back(y);
   if (!t->has(hcol) || !t->has(tcol) || outs.empty()) {
     c.note(codeSpan(rel(file, c.dir)) + ": expected the columns " + hcol + ", " + tcol +
@@ -223,7 +223,7 @@ void kStepSection(Ctx& c, const fs::path& file, const std::string& which) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& y : outs) {
     const auto m = t->numbers(y + std::string(results::kMeasSuffix));
-    const auto p = t->numbers(y + std::string(results::kPredSuffix));
+    const auto p = t->numbers(y + std::string(kPredSuffix));
     const std::string unit = outputUnit(y);
     Panel pn = makePanel(outputLabel(y) + ": measured and predicted k steps ahead", kTime,
                          outputLabel(y) + " [" + unit + "]");

@@ -85,8 +85,6 @@ inline constexpr std::array<std::string_view, 3> kReplayColumns = {"t", "u_h", "
 /// fit_*.csv: "t" then per fitted output <y>_meas, <y>_sim, <y>_res.
 inline constexpr std::string_view kFitTime = "t";
 inline constexpr std::string_view kMeasSuffix = "_meas", kSimSuffix = "_sim", kResSuffix = "_res";
-/// kstep_*.csv: "horizon_s", "t", then per fitted output <y>_meas, <y>_pred.
-inline constexpr std::string_view kKStepHorizon = "horizon_s", kPredSuffix = "_pred";
 /// Output names of the identification (fit_*.csv, identification.json "fit").
 inline constexpr std::array<const char*, 4> kOutputNames = {"alpha_h", "alpha_v", "w_h_rpm",
                                                             "w_v_rpm"};

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -93,8 +94,15 @@ TEST(ExciteChain, ExciteSimulateIdentifyRecoversThePlant) {
   ASSERT_EQ(j["dynamic"]["estimates"].size(), truth.size());
   for (const auto& e : j["dynamic"]["estimates"]) {
     const double t = truth.at(e["key"]);
+    std::printf("%s: %.6g (truth %.6g, %+.3f %%; s.e. %.2g %%)\n",
+                e["key"].get<std::string>().c_str(), e["value"].get<double>(), t,
+                100 * (e["value"].get<double>() / t - 1), 100 * e["std_error"].get<double>() / t);
     EXPECT_NEAR(e["value"].get<double>(), t, 0.02 * t) << e["key"];
   }
+  for (const char* y : {"alpha_h", "alpha_v", "w_h_rpm", "w_v_rpm"})
+    std::printf("%s: validation fit %.2f %%\n", y,
+                j["dynamic"]["fit"][y]["validation_pct"].get<double>());
   EXPECT_GT(j["dynamic"]["fit"]["alpha_h"]["validation_pct"].get<double>(), 90.0);
+  EXPECT_GT(j["dynamic"]["fit"]["alpha_v"]["validation_pct"].get<double>(), 90.0);
   fs::remove_all(d);
 }
