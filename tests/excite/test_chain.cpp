@@ -37,6 +37,30 @@ void write(const fs::path& p, const std::string& text) {
 }
 }  // namespace
 
+TEST(ExciteCli, BadSpecIsExitTwoAndEarlierFilesAreKeptWithoutForce) {
+  const fs::path d = fs::temp_directory_path() / "tras_excite_cli";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  write(d / "bad.yaml",
+        "format: tras-excitation/1\nname: b\nloop: open\nTs: 0.01\nduration: 1\nsignals:\n"
+        "  u_h: {kind: prbs, amplitude: 0.1, band: [0, 0.3]}\n  u_v: {kind: constant}\n");
+  EXPECT_EQ(
+      run("excite " + (d / "bad.yaml").string() + " --out " + (d / "o").string(), d / "bad.log"),
+      2);
+  EXPECT_NE(tras::util::readFile((d / "bad.log").string()).find("signals.u_h.band"),
+            std::string::npos);
+  const std::string ok = "excite " + kSrc + "/scenarios/excite/open_loop_inputs.yaml --out " +
+                         (d / "o").string() + " --quiet";
+  ASSERT_EQ(run(ok, d / "ok.log"), 0) << tras::util::readFile((d / "ok.log").string());
+  EXPECT_EQ(run(ok, d / "again.log"), 2);
+  EXPECT_NE(tras::util::readFile((d / "again.log").string()).find("pass --force"),
+            std::string::npos);
+  EXPECT_EQ(run(ok + " --force", d / "force.log"), 0);
+  for (const char* f : {"excitation.csv", "excitation.mat", "scenario.yaml"})
+    EXPECT_TRUE(fs::exists(d / "o" / f)) << f;
+  fs::remove_all(d);
+}
+
 TEST(ExciteChain, ExciteSimulateIdentifyRecoversThePlant) {
   const fs::path d = fs::temp_directory_path() / "tras_excite_chain";
   fs::remove_all(d);
