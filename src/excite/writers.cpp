@@ -1,6 +1,7 @@
 #include "excite/writers.hpp"
 
 #include <matio.h>
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <sstream>
@@ -77,6 +78,13 @@ matvar_t* structureWithTime(const char* name, const Record& r, const ExcitationS
   return s.release();
 }
 
+/// A YAML double-quoted scalar (any text, escaped by yaml-cpp).
+std::string quoted(const std::string& text) {
+  YAML::Emitter e;
+  e << YAML::DoubleQuoted << text;
+  return e.c_str();
+}
+
 std::string csvLine(const Record& r, std::size_t k) {
   std::string s = util::format("%.17g", r.t[k]);
   for (const auto& x : r.x) s += util::format(",%.17g", x[k]);
@@ -141,8 +149,8 @@ void writeScenario(const Record& r, const ExcitationSpec& spec, const std::strin
   std::ostringstream o;
   o << "# The experiment of excitation spec " << spec.file << " (written by `tras excite`):\n"
     << "# the designed signals play from " << kCsvFile << " beside this file.\n"
-    << "format: tras-scenario/1\nname: " << spec.name << "\n";
-  if (!spec.description.empty()) o << "description: \"" << spec.description << "\"\n";
+    << "format: tras-scenario/1\nname: " << quoted(spec.name) << "\n";
+  if (!spec.description.empty()) o << "description: " << quoted(spec.description) << "\n";
   o << spec.scenario_yaml << util::format("Ts: %.17g\nduration: %.17g\n", r.Ts, r.t.back());
   const char* file = kCsvFile;
   if (spec.closed_loop)

@@ -79,3 +79,21 @@ TEST(ExciteWriters, CsvMatAndScenarioCarryTheSameSamples) {
     }
   }
 }
+
+TEST(ExciteWriters, ScenarioKeepsAnyDescriptionText) {
+  const fs::path d = freshDir("description");
+  const std::string text =
+      "format: tras-excitation/1\nname: quote-test\ndescription: 'say \"hi\": a\\b # not a "
+      "comment'\nloop: open\nTs: 0.01\nduration: 1\nsignals:\n  u_h: {kind: constant}\n"
+      "  u_v: {kind: chirp, offset: 0.3, amplitude: 0.05, f0_hz: 0.5, f1_hz: 2}\n"
+      "scenario:\n  plant: {model: " +
+      kSrc + "/scenarios/models/inteco.yaml}\n";
+  const auto spec = excite::loadExcitationString(text, (d / "spec.yaml").string());
+  const auto r = excite::design(spec);
+  excite::writeCsv(r, spec, (d / excite::kCsvFile).string());
+  excite::writeScenario(r, spec, (d / excite::kScenarioFile).string());
+  const auto sc = config::loadScenario((d / excite::kScenarioFile).string());
+  EXPECT_EQ(sc.name, "quote-test");
+  EXPECT_EQ(sc.description, "say \"hi\": a\\b # not a comment");
+  EXPECT_EQ(sim::sample(sc.u_v, sc.Ts, sc.steps() + 1), r.x[1]);
+}
