@@ -35,7 +35,7 @@ struct Options {
 };
 
 void printMargins(const char* what, const control::Margins& m) {
-  std::printf("  %-34s GM %7.2f dB at %8.4g rad/s, PM %7.2f deg at %8.4g rad/s\n", what,
+  std::printf("  %-38s GM %7.2f dB at %8.4g rad/s, PM %7.2f deg at %8.4g rad/s\n", what,
               m.gain_margin_db, m.gm_frequency, m.phase_margin_deg, m.pm_frequency);
 }
 
@@ -78,11 +78,11 @@ int analyzeFile(const Options& o) {
                 "zeta");
     for (const auto& p : a.damp)
       std::printf("  %13.6g %+13.6gi %12.6g %10.4f\n", p.pole.real(), p.pole.imag(), p.wn, p.zeta);
-    printMargins("loop at plant input:", a.margins);
+    printMargins("continuous loop at the plant input:", a.margins);
     char sl[64];
-    std::snprintf(sl, sizeof sl, "sampled loop (Ts = %g s):", d.spec.Ts);
+    std::snprintf(sl, sizeof sl, "sampled loop, as the rig runs (Ts %g):", d.spec.Ts);
     printMargins(sl, a.margins_sampled);
-    printMargins("state-feedback loop (full state):", a.margins_state_feedback);
+    printMargins("continuous state-feedback loop:", a.margins_state_feedback);
     std::printf("  sampled closed loop: spectral radius %.6f (%s)\n", a.spectral_radius,
                 a.sampled_stable ? "stable" : "UNSTABLE");
     std::printf("  bandwidth r -> y (-3 dB): %.4g rad/s\n", a.bandwidth);
@@ -91,13 +91,13 @@ int analyzeFile(const Options& o) {
         "s\n",
         a.step.rise_time, a.step.settling_time, a.step.overshoot, a.step.peak, a.step.peak_time);
     // The paper's section 7 values belong to its own designs: plants as printed (Eqs. 11/12).
-    if (e.plant_source.rfind("printed", 0) == 0) {
+    if (results::isPaperPlant(e.plant_source)) {
       any_paper = true;
       std::printf("  %-22s %12s %14s\n", "", "ours", "paper s.7 (*)");
       std::printf("  %-22s %12.3f %14.2f\n", "bandwidth [rad/s]", a.bandwidth, pv.bw);
-      std::printf("  %-22s %12.2f %14.0f\n", "gain margin [dB]", a.margins.gain_margin_db,
+      std::printf("  %-22s %12.2f %14.0f\n", "gain margin [dB] (c)", a.margins.gain_margin_db,
                   pv.gm_db);
-      std::printf("  %-22s %12.2f %14.0f\n", "phase margin [deg]", a.margins.phase_margin_deg,
+      std::printf("  %-22s %12.2f %14.0f\n", "phase margin [deg] (c)", a.margins.phase_margin_deg,
                   pv.pm_deg);
     }
     std::printf("  frequency response: %s\n", csv.string().c_str());
@@ -105,8 +105,8 @@ int analyzeFile(const Options& o) {
   if (any_paper)
     std::printf(
         "\n(*) the paper's estimates from MATLAB/Simulink linear analysis of their loops (their\n"
-        "    loop-opening point is not stated); ours: the continuous-time loop broken at the\n"
-        "    plant input.\n");
+        "    loop-opening point is not stated); ours (c): the continuous-time loop broken at the\n"
+        "    plant input (the sampled loop's margins are printed above).\n");
   std::printf("\nwrote %s/{analysis.json, <plane>_freqresp.csv, manifest.json}\n",
               dir.string().c_str());
   manifest();

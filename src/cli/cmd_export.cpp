@@ -58,14 +58,17 @@ int runExport(const Options& o) {
               s.gains.controller.c_str(), s.gains.structure.c_str(), s.gains.Ts, checksum.c_str());
   for (const auto& a : s.analysis) {
     if (a.has_margins)
-      std::printf("  %-10s spectral radius %.6f  GM %.2f dB  PM %.1f deg (sampled loop)\n",
-                  a.name.c_str(), a.spectral_radius, a.gain_margin_db, a.phase_margin_deg);
+      std::printf(
+          "  %-10s spectral radius %.6f  GM %.2f dB  PM %.1f deg (sampled: the discrete loop "
+          "the rig runs)\n  %-10s continuous design-model loop: GM %.2f dB  PM %.1f deg\n",
+          a.name.c_str(), a.spectral_radius, a.gain_margin_db, a.phase_margin_deg, "",
+          a.gain_margin_db_continuous, a.phase_margin_deg_continuous);
     else
       std::printf("  %-10s spectral radius %.6f (MIMO loop: margins not computed)\n",
                   a.name.c_str(), a.spectral_radius);
   }
   if (s.safety_passed)
-    std::printf("  safety: passed (GM >= %g dB, PM >= %g deg, spectral radius < %g)\n",
+    std::printf("  safety: passed (sampled GM >= %g dB, PM >= %g deg, spectral radius < %g)\n",
                 s.thresholds.min_gain_margin_db, s.thresholds.min_phase_margin_deg,
                 s.thresholds.max_spectral_radius);
   else

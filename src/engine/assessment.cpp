@@ -12,13 +12,14 @@
 #include "config/paper_tables.hpp"
 #include "engine/controller.hpp"
 #include "engine/evaluate.hpp"
+#include "engine/explain.hpp"
 #include "engine/run_record.hpp"
 #include "results/json_util.hpp"
 #include "results/manifest.hpp"
 #include "results/names.hpp"
 #include "results/tables.hpp"
-#include "util/atomic_file.hpp"
 #include "results/verdict.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/names.hpp"
 
@@ -162,6 +163,7 @@ void designTables(const ControllerFile& cf, const fs::path& run_dir, const confi
          number(p["margins"], "gain_margin_db"), number(p["paper"], "gain_margin_db"),
          number(p["margins"], "phase_margin_deg"), number(p["paper"], "phase_margin_deg")});
   }
+  if (pp) t.explanations.margins = marginRows(an);
 }
 
 /// Tables 4-7 by the paper key of a scenario; another scenario with every metric.
@@ -262,6 +264,13 @@ AssessmentResult assess(const config::CampaignFile& c, const CampaignResult& tun
     scenarioTables(s, entries, res.runs, pp, tables);
   if (!a.observer_scenario.empty() && mine.controller.kind == ControllerFile::Kind::Dilqrc)
     observerStudy(a, mine, run_dir, res.runs, tables);
+  if (pp) {  // why ours differs from the paper, measured (engine/explain.hpp)
+    results::Explanations& ex = tables.explanations;
+    ex.ratios = ratioRows(tables);
+    ex.ridge = ridgeRows(c, tuned.tuned_spec);
+    ex.quantisation = quantisationRows(a.scenarios, mine.controller);
+    ex.findings = findings(ex, a.label);
+  }
 
   res.tables_markdown = results::tablesMarkdown(tables);
   results::writeTables(run_dir, tables);

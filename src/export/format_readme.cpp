@@ -81,13 +81,18 @@ std::string toReadme(const GainSet& s, const std::string& stem,
       << ", back-calculation Kb = " << list({c.kb[0], c.kb[1]})
       << ". Semantics: `src/runtime/ccpidc.hpp`.\n";
   }
-  o << "\nLinear analysis on the design model (sampled loop, as the runtime executes it):\n";
-  char buf[256];
+  o << "\nLinear analysis on the design model. Margins with the loop broken at the plant input: "
+       "**sampled** = the discrete loop the rig runs (what the safety checks read), "
+       "**continuous** = the continuous-time design model's loop (what `tras analyze` and the "
+       "paper's section 7 show):\n";
+  char buf[320];
   for (const LoopAnalysis& a : s.analysis) {
     if (a.has_margins)
       std::snprintf(buf, sizeof buf,
-                    "- %s: spectral radius %.6f, gain margin %.2f dB, phase margin %.1f deg\n",
-                    a.name.c_str(), a.spectral_radius, a.gain_margin_db, a.phase_margin_deg);
+                    "- %s: spectral radius %.6f, gain margin %.2f dB, phase margin %.1f deg "
+                    "(sampled); continuous: gain margin %.2f dB, phase margin %.1f deg\n",
+                    a.name.c_str(), a.spectral_radius, a.gain_margin_db, a.phase_margin_deg,
+                    a.gain_margin_db_continuous, a.phase_margin_deg_continuous);
     else
       std::snprintf(buf, sizeof buf, "- %s: spectral radius %.6f (MIMO loop: no margins)\n",
                     a.name.c_str(), a.spectral_radius);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "report/axes.hpp"
 #include "report/context.hpp"
 #include "report/freqresp.hpp"
 #include "report/table.hpp"
@@ -13,17 +14,17 @@
 namespace tras::report {
 namespace {
 
-/// The marks of a plane: analysis.json's values if it has the plane, else read off `t`.
+/// The marks of a plane: analysis.json's values if it has the plane, else read off `t`;
+/// `rec` points at the plane's record (null without one).
 Marks planeMarks(const Table& t, const std::optional<results::AnalysisRecord>& a,
-                 const std::string& plane, results::PaperSection7& paper) {
+                 const std::string& plane, const results::PlaneAnalysisRecord** rec) {
   Marks m = marksFromResponse(t);
-  paper = results::paperSection7(plane == "horizontal" ? model::Plane::Horizontal
-                                                       : model::Plane::Vertical);
+  *rec = nullptr;
   if (!a) return m;
   for (const auto& [key, p] : a->planes)
     if (key == plane) {
       m.bw = p.bandwidth, m.gm_db = p.gm_db, m.gm_w = p.gm_w, m.pm_deg = p.pm_deg, m.pm_w = p.pm_w;
-      paper = p.paper;
+      *rec = &p;
     }
   return m;
 }
@@ -94,22 +95,28 @@ void bodeFigure(Ctx& c, const std::string& p, const Table& t, const Marks& m) {
   Panel pp = makePanel("(b) phase", "frequency ω [rad/s]", "phase [deg]");
   pp.logx = true;
   pp.key = "bottom left";
-  pp.series = {{"closed loop r → α", w, t.numbers("closed_loop_phase_deg"), lineStyle(0, 2)},
-               {"loop L", w, t.numbers("loop_phase_deg"), lineStyle(1, 1.4)}};
+  // The phase as MATLAB draws it: unwrapped from the low-frequency end.
+  const auto cl_phase = unwrapPhase(t.numbers("closed_loop_phase_deg"));
+  const auto l_phase = unwrapPhase(t.numbers("loop_phase_deg"));
+  pp.series = {{"closed loop r → α", w, cl_phase, lineStyle(0, 2)},
+               {"loop L", w, l_phase, lineStyle(1, 1.4)}};
   markPanels(m, w, t.numbers("closed_loop_mag_db"), pm, pp);
   double plo = 1e300, phi = -1e300;
-  for (const char* col : {"loop_phase_deg", "closed_loop_phase_deg"})
-    for (double v : t.numbers(col))
+  for (const auto* col : {&l_phase, &cl_phase})
+    for (double v : *col)
       if (std::isfinite(v)) plo = std::min(plo, v), phi = std::max(phi, v);
-  for (const char* deg : {"-180", "180"})
-    if (std::atof(deg) > plo && std::atof(deg) < phi)
-      pp.commands.push_back(std::string("set arrow from graph 0, first ") + deg +
-                            " to graph 1, first " + deg + " nohead dt 3 lc rgb \"#7f7f7f\"");
+  for (int deg = -900; deg <= 900; deg += 360)  // the odd multiples of 180° in range
+    if (deg > plo && deg < phi)
+      pp.commands.push_back("set arrow from graph 0, first " + std::to_string(deg) +
+                            " to graph 1, first " + std::to_string(deg) +
+                            " nohead dt 3 lc rgb \"#7f7f7f\"");
   f.panels = {pm, pp};
-  c.figure(f, "Frequency response of the " + p +
-                  " closed loop (r → α, Eq. 28) and of the loop broken at the plant input, "
-                  "0.01–100 rad/s (cf. the paper's Fig. 5), with the bandwidth, the gain "
-                  "crossover (PM) and the phase crossover (GM) marked.");
+  c.figure(f,
+           "Frequency response of the " + p +
+               " closed loop (r → α, Eq. 28) and of the loop broken at the plant input, "
+               "0.01–100 rad/s (cf. the paper's Fig. 5), with the bandwidth, the gain "
+               "crossover (PM) and the phase crossover (GM) marked; the phase unwrapped from the "
+               "low-frequency end, as MATLAB's bode draws it.");
 }
 
 std::optional<results::AnalysisRecord> readAnalysisNoted(Ctx& c, const fs::path& adir) {
@@ -133,7 +140,12 @@ void bodeSection(Ctx& c, const fs::path& adir, int level) {
            "the exact values");
   else if (!aj->design_file.empty())
     c.doc.paragraph("Design: `" + aj->design_file + "` (" + aj->name + ").");
-  std::vector<std::vector<std::string>> rows;
+  struct Row {
+    std::string plane;
+    Marks m;
+    const results::PlaneAnalysisRecord* rec;
+  };
+  std::vector<Row> rows;
   for (const char* p : results::kPlaneNames) {
     const fs::path f = adir / (std::string(p) + results::file::kFreqRespSuffix);
     if (!fs::exists(f)) {
@@ -146,18 +158,54 @@ void bodeSection(Ctx& c, const fs::path& adir, int level) {
       c.note(err);
       continue;
     }
-    results::PaperSection7 paper{};
-    const Marks m = planeMarks(*t, aj, p, paper);
-    rows.push_back(
-        {p, fmt(m.bw, "%.3f"), fmt(paper.bw),
-         fmt(m.gm_db) + " at " + fmt(m.gm_w, "%.3g") + " rad/s", fmt(paper.gm_db, "%.0f"),
-         fmt(m.pm_deg) + " at " + fmt(m.pm_w, "%.3g") + " rad/s", fmt(paper.pm_deg, "%.0f")});
+    const results::PlaneAnalysisRecord* rec = nullptr;
+    const Marks m = planeMarks(*t, aj, p, &rec);
+    rows.push_back({p, m, rec});
     bodeFigure(c, p, *t, m);
   }
-  if (!rows.empty())
-    c.doc.table({"plane", "bandwidth [rad/s]", "paper", "gain margin [dB]", "paper",
-                 "phase margin [deg]", "paper"},
-                rows, "Bandwidth and stability margins (the paper's section 7 estimates beside)");
+  if (rows.empty()) return;
+  // The paper's section 7 values belong to its own designs (plants as printed).
+  bool paper = false;
+  for (const auto& r : rows) paper = paper || (r.rec && results::isPaperPlant(r.rec->plant));
+  std::vector<std::string> head = {
+      "plane",           "bandwidth [rad/s]", "GM continuous [dB]", "PM continuous [deg]",
+      "GM sampled [dB]", "PM sampled [deg]"};
+  if (paper)
+    for (const char* h : {"paper bandwidth", "paper GM [dB]", "paper PM [deg]"}) head.push_back(h);
+  std::vector<std::vector<std::string>> cells;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& r : rows) {
+    const auto* x = r.rec;
+    std::vector<std::string> row = {
+        r.plane,
+        fmt(r.m.bw, "%.3f"),
+        fmt(r.m.gm_db) + " at " + fmt(r.m.gm_w, "%.3g") + " rad/s",
+        fmt(r.m.pm_deg) + " at " + fmt(r.m.pm_w, "%.3g") + " rad/s",
+        x && !std::isnan(x->sampled_gm_db)
+            ? fmt(x->sampled_gm_db) + " at " + fmt(x->sampled_gm_w, "%.3g") + " rad/s"
+            : fmt(nan),
+        x && !std::isnan(x->sampled_pm_deg)
+            ? fmt(x->sampled_pm_deg) + " at " + fmt(x->sampled_pm_w, "%.3g") + " rad/s"
+            : fmt(nan)};
+    if (paper) {
+      const bool pp = x && results::isPaperPlant(x->plant);
+      row.push_back(pp ? fmt(x->paper.bw) : "–");
+      row.push_back(pp ? fmt(x->paper.gm_db, "%.0f") : "–");
+      row.push_back(pp ? fmt(x->paper.pm_deg, "%.0f") : "–");
+    }
+    cells.push_back(std::move(row));
+  }
+  c.doc.table(head, cells,
+              "Bandwidth and stability margins, loop broken at the plant input: continuous = "
+              "the design model's continuous-time loop, sampled = the discrete loop the rig "
+              "runs (what export's safety checks read)" +
+                  std::string(paper ? "; the paper's section 7 estimates beside (its designs "
+                                      "on the printed plants)"
+                                    : ""));
+  if (!aj)
+    c.doc.paragraph(
+        "Without analysis.json the sampled margins and the design plant are unknown: no "
+        "sampled margins, no paper columns.");
 }
 
 }  // namespace tras::report

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
+#include "report/axes.hpp"
 #include "report/paper.hpp"
 #include "results/names.hpp"
 #include "results/open_loop_run.hpp"
@@ -229,6 +231,7 @@ void controlFigure(Ctx& c, const std::vector<ClosedRun>& runs, const std::string
   f.name = stem.empty() ? "control" : "control_" + slug(stem);
   f.title = "Control signals: " + what;
   f.rows = 2, f.height = 780;
+  std::string clipped_note;
   for (int p = 0; p < 2; ++p) {
     Panel pa;
     pa.title = p == 0 ? "(a) horizontal: tail rotor u_h" : "(b) vertical: main rotor u_v";
@@ -236,23 +239,49 @@ void controlFigure(Ctx& c, const std::vector<ClosedRun>& runs, const std::string
     pa.ylabel =
         p == 0 ? "control u_h [normalised, ±1 = ±24 V]" : "control u_v [normalised, ±1 = ±24 V]";
     const std::string s = kPlaneSuffix[p];
+    // The axis spans the saturation limits the signals reach (± a margin), not an unsaturated
+    // spike; unsaturated samples beyond it are marked at the edge.
+    std::vector<std::vector<double>> sat, unsat;
+    for (const auto& r : runs) {
+      if (!r.traces) continue;
+      if (r.traces->has("u_" + s)) unsat.push_back(r.traces->numbers("u_" + s));
+      if (r.traces->has("u_" + s + "_sat")) sat.push_back(r.traces->numbers("u_" + s + "_sat"));
+    }
+    const ControlAxis axis = controlAxis(sat, unsat);
+    char range[96];
+    std::snprintf(range, sizeof range, "set yrange [%.6g:%.6g]", axis.lo, axis.hi);
+    pa.commands.push_back(range);
     int colour = 0;
     for (const auto& r : runs) {
       if (!r.traces) continue;
       const auto t = r.traces->numbers("t");
-      if (r.traces->has("u_" + s))
-        pa.series.push_back({r.label + ": u_" + s + " (unsaturated)", t,
-                             r.traces->numbers("u_" + s), lineStyle(colour, 1.0, 2)});
+      if (r.traces->has("u_" + s)) {
+        const auto u = r.traces->numbers("u_" + s);
+        pa.series.push_back(
+            {r.label + ": u_" + s + " (unsaturated)", t, u, lineStyle(colour, 1.0, 2)});
+        if (axis.clipped)
+          pa.series.push_back({r.label + ": u_" + s + " beyond the axis (clipped)", t,
+                               clippedMarks(u, axis), "points pt 9 ps 0.6 lc rgb \"#d62728\""});
+      }
       if (r.traces->has("u_" + s + "_sat"))
         pa.series.push_back({r.label + ": u_" + s + " saturated", t,
                              r.traces->numbers("u_" + s + "_sat"), lineStyle(colour, 1.6)});
       ++colour;
     }
+    if (axis.clipped)
+      clipped_note += std::string(clipped_note.empty() ? "" : "; ") + (p == 0 ? "(a)" : "(b)") +
+                      " up to |u| = " + fmt(axis.max_unsaturated, "%.3g");
     f.panels.push_back(pa);
   }
   c.figure(f,
            "Controller outputs per plane: unsaturated u (dashed) and the saturated u that "
-           "drives the rotors (solid), cf. the paper's Figs. 8, 10, 12.");
+           "drives the rotors (solid), cf. the paper's Figs. 8, 10, 12. The axis spans the "
+           "saturated signals' range." +
+               (clipped_note.empty()
+                    ? std::string()
+                    : " Unsaturated samples beyond it are clipped and marked at the edge "
+                      "(red triangles): " +
+                          clipped_note + "."));
 }
 
 void closedRunSection(Ctx& c) {

@@ -201,6 +201,14 @@ void tablesSection(Ctx& c, const results::AssessmentTables& t) {
     c.doc.table(x.header, x.rows);
     for (const auto& n : x.notes) c.doc.paragraph(n);
   }
+  if (t.explanations.empty()) return;
+  // Why ours differs: measured by the assessment (tables.json), rendered as it is.
+  c.doc.heading(3, results::explanationsHeading());
+  c.doc.bullets(t.explanations.findings);
+  for (const auto& x : results::explanationTables(t)) {
+    c.doc.heading(4, x.title);
+    c.doc.table(x.header, x.rows);
+  }
 }
 
 void groupSection(Ctx& c, const std::string& stem, const std::vector<ClosedRun>& runs, int level,

@@ -15,6 +15,10 @@ namespace tras::results {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+bool isPaperPlant(const std::string& plant_source) {
+  return plant_source.rfind("printed", 0) == 0;
+}
+
 PaperSection7 paperSection7(model::Plane p) {
   return p == model::Plane::Horizontal ? PaperSection7{1.43, 14.0, 175.0}
                                        : PaperSection7{1.35, 15.0, 151.0};
@@ -140,15 +144,24 @@ std::optional<AnalysisRecord> readAnalysis(const fs::path& dir) {
       throw InputError(f, "planes." + key, "expected margins and paper");
     const json& m = pj["margins"];
     const json& pp = pj["paper"];
+    // Files written before the sampled margins were recorded: NaN.
+    const bool old_file = !pj.contains("sampled") || !pj["sampled"].contains("margins");
+    const json& sm = old_file ? pj : pj["sampled"]["margins"];
+    const double nan = std::numeric_limits<double>::quiet_NaN();
     // JSON null stands for an infinite margin (no crossing)
-    r.planes.push_back({key,
-                        {number(pj, "bandwidth"),
-                         numberOr(m, "gain_margin_db", inf),
-                         number(m, "gm_frequency"),
-                         numberOr(m, "phase_margin_deg", inf),
-                         number(m, "pm_frequency"),
-                         {number(pp, "bandwidth"), number(pp, "gain_margin_db"),
-                          number(pp, "phase_margin_deg")}}});
+    r.planes.push_back(
+        {key,
+         {number(pj, "bandwidth"),
+          numberOr(m, "gain_margin_db", inf),
+          number(m, "gm_frequency"),
+          numberOr(m, "phase_margin_deg", inf),
+          number(m, "pm_frequency"),
+          {number(pp, "bandwidth"), number(pp, "gain_margin_db"), number(pp, "phase_margin_deg")},
+          pj.value("plant", ""),
+          old_file ? nan : numberOr(sm, "gain_margin_db", inf),
+          numberOr(sm, "gm_frequency", nan),
+          old_file ? nan : numberOr(sm, "phase_margin_deg", inf),
+          numberOr(sm, "pm_frequency", nan)}});
   }
   return r;
 }

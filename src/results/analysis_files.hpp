@@ -41,10 +41,18 @@ nlohmann::json writeAnalysis(const std::filesystem::path& dir, const std::string
                              const std::string& design_file,
                              const std::vector<DesignedPlane>& planes, bool write_json);
 
-/// What a report shows of a plane's analysis; margins without a crossing are +Inf.
+/// True for a plant as the paper printed it (Eqs. 11/12): only its designs have the paper's
+/// section 7 values to compare with.
+bool isPaperPlant(const std::string& plant_source);
+
+/// What a report shows of a plane's analysis; margins without a crossing are +Inf. gm/pm: the
+/// continuous loop broken at the plant input; sampled_*: the discrete loop the rig runs (NaN
+/// in files without it).
 struct PlaneAnalysisRecord {
   double bandwidth, gm_db, gm_w, pm_deg, pm_w;
   PaperSection7 paper;
+  std::string plant;  ///< where the design plant came from ("printed ...", a model file, ...)
+  double sampled_gm_db, sampled_gm_w, sampled_pm_deg, sampled_pm_w;
 };
 struct AnalysisRecord {
   std::string design_file, name;

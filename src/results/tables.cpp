@@ -109,6 +109,66 @@ std::string markdown(const TextTable& t) {
   return s + (t.notes.empty() ? "" : "\n");
 }
 
+TextTable ratioText(const Explanations& e) {
+  TextTable x{"Ours / paper per cell (the tuned controller; 1 = the paper's value)",
+              {"table", "plane", "RT", "ST", "OV", "IAE", "IAC", "TV"},
+              {false, false, true, true, true, true, true, true},
+              {},
+              {}};
+  const std::vector<std::string> all = {"rt", "st", "ov", "iae", "iac", "tv"};
+  for (const auto& r : e.ratios) {
+    std::vector<std::string> row = {r.table, r.plane};
+    for (const auto& k : all) {
+      std::string cell = "";
+      for (std::size_t i = 0; i < r.keys.size(); ++i)
+        if (r.keys[i] == k) cell = fmt(r.ratio[i]);
+      row.push_back(cell.empty() ? "" : cell);
+    }
+    x.rows.push_back(std::move(row));
+  }
+  return x;
+}
+
+TextTable ridgeText(const Explanations& e) {
+  TextTable x{"The campaign's cost of the tuned design with its weights varied (the Q11/R ridge)",
+              {"plane", "variation", "Q11", "R", "Q11/R", "cost", "Δ cost"},
+              {false, false, true, true, true, true, true},
+              {},
+              {}};
+  for (const auto& r : e.ridge)
+    x.rows.push_back({r.plane, r.variation, fmt(r.Q11, 3), fmt(r.R, 4), fmt(r.Q11 / r.R, 1),
+                      fmt(r.cost, 4), util::format("%+.4f", r.delta)});
+  return x;
+}
+
+TextTable quantisationText(const Explanations& e) {
+  TextTable x{"Total variation (TV) with the scenario's encoder quantisation and without it",
+              {"scenario", "plane", "counts/turn", "TV", "TV unquantised", "quantisation's share"},
+              {false, false, true, true, true, true},
+              {},
+              {}};
+  for (const auto& r : e.quantisation)
+    x.rows.push_back({r.scenario, r.plane, fmt(r.counts_per_turn, 0), fmt(r.tv),
+                      fmt(r.tv_unquantised), fmt(100 * r.share, 1) + " %"});
+  return x;
+}
+
+TextTable marginText(const Explanations& e) {
+  TextTable x{
+      "Section 7 margins: ours (continuous = the design model's loop broken at the plant "
+      "input; sampled = the discrete loop the rig runs) vs the paper's",
+      {"plane", "GM continuous [dB]", "GM sampled [dB]", "paper GM [dB]", "GM gap [dB]",
+       "PM continuous [deg]", "PM sampled [deg]", "paper PM [deg]", "PM gap [deg]"},
+      {false, true, true, true, true, true, true, true, true},
+      {},
+      {}};
+  for (const auto& r : e.margins)
+    x.rows.push_back({r.plane, fmt(r.gm_continuous), fmt(r.gm_sampled), fmt(r.paper_gm, 0),
+                      util::format("%+.2f", r.gm_gap), fmt(r.pm_continuous, 1),
+                      fmt(r.pm_sampled, 1), fmt(r.paper_pm, 0), util::format("%+.1f", r.pm_gap)});
+  return x;
+}
+
 std::vector<double> doubles(const json& a) {
   std::vector<double> v;
   for (const auto& e : a) v.push_back(e.is_number() ? e.get<double>() : std::nan(""));
@@ -153,11 +213,30 @@ std::vector<TextTable> textTables(const AssessmentTables& t) {
   return v;
 }
 
+std::vector<TextTable> explanationTables(const AssessmentTables& t) {
+  const Explanations& e = t.explanations;
+  std::vector<TextTable> v;
+  if (!e.ratios.empty()) v.push_back(ratioText(e));
+  if (!e.ridge.empty()) v.push_back(ridgeText(e));
+  if (!e.quantisation.empty()) v.push_back(quantisationText(e));
+  if (!e.margins.empty()) v.push_back(marginText(e));
+  return v;
+}
+
+std::string explanationsHeading() {
+  return "Why ours differs from the paper (measured by the assessment)";
+}
+
 std::string tablesMarkdown(const AssessmentTables& t) {
   std::string md = "## " + tablesHeading(t) + "\n\n" + tablesIntroduction() + "\n\n";
   for (const auto& n : t.notes) md += "- " + n + "\n";
   md += "\n";
   for (const auto& x : textTables(t)) md += markdown(x);
+  if (t.explanations.empty()) return md;
+  md += "## " + explanationsHeading() + "\n\n";
+  for (const auto& f : t.explanations.findings) md += "- " + f + "\n";
+  md += "\n";
+  for (const auto& x : explanationTables(t)) md += markdown(x);
   return md;
 }
 
@@ -209,6 +288,38 @@ void writeTables(const fs::path& dir, const AssessmentTables& t) {
                       {"rows", rows}});
   }
   j["table3"] = t3, j["section7"] = s7, j["tables"] = tables, j["runs"] = runs;
+  const Explanations& e = t.explanations;
+  json ex = {{"findings", e.findings}};
+  json ratios = json::array(), ridge = json::array(), quant = json::array(), gaps = json::array();
+  for (const auto& r : e.ratios)
+    ratios.push_back(
+        {{"table", r.table}, {"plane", r.plane}, {"keys", r.keys}, {"ratio", nums(r.ratio)}});
+  for (const auto& r : e.ridge)
+    ridge.push_back({{"plane", r.plane},
+                     {"variation", r.variation},
+                     {"Q11", num(r.Q11)},
+                     {"R", num(r.R)},
+                     {"cost", num(r.cost)},
+                     {"delta", num(r.delta)}});
+  for (const auto& r : e.quantisation)
+    quant.push_back({{"scenario", r.scenario},
+                     {"plane", r.plane},
+                     {"counts_per_turn", num(r.counts_per_turn)},
+                     {"tv", num(r.tv)},
+                     {"tv_unquantised", num(r.tv_unquantised)},
+                     {"share", num(r.share)}});
+  for (const auto& r : e.margins)
+    gaps.push_back({{"plane", r.plane},
+                    {"gm_continuous", num(r.gm_continuous)},
+                    {"gm_sampled", num(r.gm_sampled)},
+                    {"paper_gm", num(r.paper_gm)},
+                    {"gm_gap", num(r.gm_gap)},
+                    {"pm_continuous", num(r.pm_continuous)},
+                    {"pm_sampled", num(r.pm_sampled)},
+                    {"paper_pm", num(r.paper_pm)},
+                    {"pm_gap", num(r.pm_gap)}});
+  ex["ratios"] = ratios, ex["ridge"] = ridge, ex["quantisation"] = quant, ex["margins"] = gaps;
+  j["explanations"] = ex;
   writeJsonFile(dir / file::kTablesJson, j);
 }
 
@@ -251,6 +362,28 @@ AssessmentTables readTables(const fs::path& dir) {
         x.rows.push_back(std::move(row));
       }
       t.tables.push_back(std::move(x));
+    }
+    if (j.contains("explanations")) {  // absent in files written before it existed
+      const json& ex = j.at("explanations");
+      Explanations& e = t.explanations;
+      e.findings = ex.at("findings").get<std::vector<std::string>>();
+      for (const json& r : ex.at("ratios"))
+        e.ratios.push_back({r.at("table").get<std::string>(), r.at("plane").get<std::string>(),
+                            r.at("keys").get<std::vector<std::string>>(), doubles(r.at("ratio"))});
+      for (const json& r : ex.at("ridge"))
+        e.ridge.push_back({r.at("plane").get<std::string>(), r.at("variation").get<std::string>(),
+                           number(r, "Q11"), number(r, "R"), number(r, "cost"),
+                           number(r, "delta")});
+      for (const json& r : ex.at("quantisation"))
+        e.quantisation.push_back({r.at("scenario").get<std::string>(),
+                                  r.at("plane").get<std::string>(), number(r, "counts_per_turn"),
+                                  number(r, "tv"), number(r, "tv_unquantised"),
+                                  number(r, "share")});
+      for (const json& r : ex.at("margins"))
+        e.margins.push_back({r.at("plane").get<std::string>(), number(r, "gm_continuous"),
+                             number(r, "gm_sampled"), number(r, "paper_gm"), number(r, "gm_gap"),
+                             number(r, "pm_continuous"), number(r, "pm_sampled"),
+                             number(r, "paper_pm"), number(r, "pm_gap")});
     }
   } catch (const json::exception& e) {
     throw InputError(p.string(), "", std::string("expected tables.json's keys (") + e.what() + ")");

@@ -41,12 +41,44 @@ struct MetricTable {
   std::vector<MetricRow> rows;
 };
 
+/// Why ours differs from the paper, measured by the assessment (engine/explain.hpp) and
+/// rendered as a separate section after the tables ("explanations" in tables.json).
+struct RatioRow {  ///< ours / paper per cell of the tuned controller's rows
+  std::string table, plane;
+  std::vector<std::string> keys;
+  std::vector<double> ratio;  ///< NaN where the paper has no value
+};
+struct RidgeRow {  ///< the campaign's cost of the tuned design with its weights varied
+  std::string plane, variation;
+  double Q11, R, cost, delta;  ///< delta = cost - the tuned design's cost
+};
+struct QuantisationRow {  ///< TV with the scenario's encoder quantisation and without it
+  std::string scenario, plane;
+  double counts_per_turn, tv, tv_unquantised, share;  ///< share = 1 - tv_unquantised / tv
+};
+struct MarginGapRow {  ///< the tuned design's margins (continuous, sampled) vs the paper's
+  std::string plane;
+  double gm_continuous, gm_sampled, paper_gm, gm_gap;  ///< gap = continuous - paper
+  double pm_continuous, pm_sampled, paper_pm, pm_gap;
+};
+struct Explanations {
+  std::vector<RatioRow> ratios;
+  std::vector<RidgeRow> ridge;
+  std::vector<QuantisationRow> quantisation;
+  std::vector<MarginGapRow> margins;
+  std::vector<std::string> findings;  ///< one sentence per measured reason
+  bool empty() const {
+    return ratios.empty() && ridge.empty() && quantisation.empty() && margins.empty();
+  }
+};
+
 struct AssessmentTables {
   std::string campaign, label;     ///< the campaign's name, the tuned controller's label
   std::vector<std::string> notes;  ///< how each controller came about
   std::vector<Table3Row> table3;   ///< empty unless the tuned controller is a DILQRC
   std::vector<Section7Row> section7;
   std::vector<MetricTable> tables;
+  Explanations explanations;  ///< empty in files written before it existed
 };
 
 /// A rendered table: cells as text, right-aligned columns marked.
@@ -62,7 +94,10 @@ std::string tablesHeading(const AssessmentTables& t);
 std::string tablesIntroduction();
 /// Every table of `t` as text, in order (Table 3, section 7, the metric tables).
 std::vector<TextTable> textTables(const AssessmentTables& t);
-/// tables.md.
+/// The explanations' tables (after the others, their own section; none when empty).
+std::vector<TextTable> explanationTables(const AssessmentTables& t);
+std::string explanationsHeading();
+/// tables.md: the tables, then (when measured) the explanations' section.
 std::string tablesMarkdown(const AssessmentTables& t);
 
 /// dir/tables.json (with "runs": every metric row flattened, for scripts).

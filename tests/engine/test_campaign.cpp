@@ -1,12 +1,13 @@
 // Tuning campaigns: campaign-file validation, candidate scoring, thread-count independence,
 // resume after interruption, and the written best controller.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -361,6 +362,51 @@ TEST(Assessment, RunsBaselinesAndLaysOutThePaperTables) {
   // Table 3: the tuned weights are the campaign's best.
   EXPECT_EQ(t["table3"][0]["Q11"].get<double>(), r.phases[0].values[0]);
   EXPECT_EQ(t["table3"][1]["R"].get<double>(), r.phases[1].values[1]);
+
+  // Why ours differs, measured: ours / paper per cell of the tuned controller ...
+  const auto& ex = t["explanations"];
+  double rt_h = 0, tv_h = 0;
+  for (const auto& row : t["runs"])
+    if (row["controller"] == "DILQRC" && row["plane"] == "horizontal") {
+      if (row.contains("rt")) rt_h = row["rt"].get<double>();
+      if (row.contains("tv")) tv_h = row["tv"].get<double>();
+    }
+  ASSERT_GT(rt_h, 0);
+  bool ratio_found = false;
+  for (const auto& row : ex["ratios"])
+    if (row["plane"] == "horizontal" && row["keys"][0] == "rt") {
+      EXPECT_NEAR(row["ratio"][0].get<double>(), rt_h / 1.22, 1e-12);
+      ratio_found = true;
+    }
+  EXPECT_TRUE(ratio_found);
+  // ... the cost along the ridge (gains depend on Q11/R alone with q_i = Q11) and off it ...
+  std::map<std::string, double> delta;
+  for (const auto& row : ex["ridge"])
+    delta[row["plane"].get<std::string>() + ": " + row["variation"].get<std::string>()] =
+        row["delta"].get<double>();
+  ASSERT_EQ(delta.size(), 12u) << ex["ridge"].dump();
+  for (const char* p : {"horizontal", "vertical"}) {
+    const std::string k = p;
+    EXPECT_LT(std::abs(delta[k + ": Q11 and R x 10 (ratio kept)"]), 1e-9) << p;
+    EXPECT_LT(std::abs(delta[k + ": Q11 and R x 0.1 (ratio kept)"]), 1e-9) << p;
+    EXPECT_GT(std::abs(delta[k + ": Q11/R x 2 (Q11 scaled)"]), 1e-3) << p;
+  }
+  // ... the TV without encoder quantisation (the scenario has 4096 counts/turn) ...
+  ASSERT_EQ(ex["quantisation"].size(), 2u);
+  const auto& q = ex["quantisation"][0];
+  EXPECT_EQ(q["plane"], "horizontal");
+  EXPECT_NEAR(q["tv"].get<double>(), tv_h, 1e-9 * tv_h);
+  EXPECT_LT(q["tv_unquantised"].get<double>(), q["tv"].get<double>());
+  EXPECT_NEAR(q["share"].get<double>(),
+              1 - q["tv_unquantised"].get<double>() / q["tv"].get<double>(), 1e-12);
+  // ... and the section 7 margins against the paper's 14 dB / 175 deg.
+  const auto& g = ex["margins"][0];
+  EXPECT_EQ(g["plane"], "horizontal");
+  EXPECT_EQ(g["gm_continuous"].get<double>(), t["section7"][0]["gm_db"].get<double>());
+  EXPECT_NEAR(g["pm_gap"].get<double>(), g["pm_continuous"].get<double>() - 175, 1e-12);
+  EXPECT_TRUE(g["gm_sampled"].is_number());
+  EXPECT_NE(a.tables_markdown.find("## Why ours differs from the paper"), std::string::npos);
+  EXPECT_NE(a.tables_markdown.find("Only Q11/R matters on the ridge"), std::string::npos);
 }
 
 TEST(Comparison, TableOverTunersAndSeeds) {

@@ -243,8 +243,8 @@ TEST(Report, CampaignRunOverlaysControllersTunersAndRendersTheTables) {
                          2000,
                          40});
   results::writeBest(d / "best.json", best);
-  results::AssessmentTables tables{"paper_pso", "DILQRC", {"DILQRC: tuned by this campaign"},
-                                   {},          {},       {}};
+  results::AssessmentTables tables{
+      "paper_pso", "DILQRC", {"DILQRC: tuned by this campaign"}, {}, {}, {}, {}};
   tables.tables.push_back({"Table 4 (lead)",
                            "paper_step",
                            "step",
@@ -266,7 +266,9 @@ TEST(Report, CampaignRunOverlaysControllersTunersAndRendersTheTables) {
             "{\"design_file\":\"x.yaml\",\"name\":\"tuned\",\"planes\":{\"horizontal\":{"
             "\"bandwidth\":1.234,\"margins\":{\"gain_margin_db\":9.5424,\"gm_frequency\":1.41421,"
             "\"phase_margin_deg\":32.6,\"pm_frequency\":0.7494},\"paper\":{\"bandwidth\":1.43,"
-            "\"gain_margin_db\":14,\"phase_margin_deg\":175}}}}\n");
+            "\"gain_margin_db\":14,\"phase_margin_deg\":175},\"plant\":\"printed Eq. 11\","
+            "\"sampled\":{\"margins\":{\"gain_margin_db\":8.25,\"gm_frequency\":1.3,"
+            "\"phase_margin_deg\":30.5,\"pm_frequency\":0.75}}}}}\n");
 
   writeManifest(d, results::RunKind::Tune, "paper_pso");
 
@@ -288,12 +290,13 @@ TEST(Report, CampaignRunOverlaysControllersTunersAndRendersTheTables) {
   EXPECT_NE(md.find("| comparison/history_nlopt_seed2 | vertical | 40 | 800 | 2.55 |"),
             std::string::npos)
       << md;
-  // analysis.json values win over the sampled response; the paper's beside
-  EXPECT_NE(
-      md.find(
-          "| horizontal | 1.234 | 1.43 | 9.54 at 1.41 rad/s | 14 | 32.60 at 0.749 rad/s | 175 |"),
-      std::string::npos)
+  // analysis.json values win over the sampled response: continuous, sampled, the paper's
+  // beside (a printed plant); the vertical plane has no record: no sampled or paper values
+  EXPECT_NE(md.find("| horizontal | 1.234 | 9.54 at 1.41 rad/s | 32.60 at 0.749 rad/s | 8.25 at "
+                    "1.3 rad/s | 30.50 at 0.75 rad/s | 1.43 | 14 | 175 |"),
+            std::string::npos)
       << md;
+  EXPECT_NE(md.find(" | n/a | n/a | – | – | – |"), std::string::npos) << md;
   // the lead's tables.md replaces the built-in comparison in campaigns
   EXPECT_EQ(md.find("Tables 4 and 5"), std::string::npos);
   EXPECT_NE(md.find("| campaign file (copy) | `paper_pso.yaml` |"), std::string::npos) << md;

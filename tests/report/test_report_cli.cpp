@@ -86,11 +86,17 @@ TEST(ReportCli, AnalyzeMarksAgreeWithTheSampledResponse) {
   }
   ASSERT_EQ(tras("report --no-figures " + d.string(), d / "out.txt"), 0) << slurp(d / "out.txt");
   const std::string md = slurp(d / "report.md");
+  // continuous, then sampled margins; the paper's section 7 beside (the printed plants)
+  const auto& h = j["planes"]["horizontal"];
   char row[160];
-  std::snprintf(row, sizeof row, "| horizontal | %.3f | 1.43 | %.2f at ",
-                j["planes"]["horizontal"]["bandwidth"].get<double>(),
-                j["planes"]["horizontal"]["margins"]["gain_margin_db"].get<double>());
+  std::snprintf(row, sizeof row, "| horizontal | %.3f | %.2f at ", h["bandwidth"].get<double>(),
+                h["margins"]["gain_margin_db"].get<double>());
   EXPECT_NE(md.find(row), std::string::npos) << md;
+  std::snprintf(row, sizeof row, "rad/s | %.2f at ",
+                h["sampled"]["margins"]["gain_margin_db"].get<double>());
+  EXPECT_NE(md.find(row), std::string::npos) << md;
+  EXPECT_NE(md.find(" | 1.43 | 14 | 175 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("continuous = the design model's continuous-time loop"), std::string::npos);
 }
 
 TEST(ReportCli, BadInputExits2) {

@@ -301,8 +301,8 @@ TEST(TuningFiles, BestHistoryAndCompareTableRoundTrip) {
 }
 
 AssessmentTables sampleTables() {
-  AssessmentTables t{"paper", "DILQRC", {"CCPIDC (manual): fixed controller x", "DILQRC: tuned"},
-                     {},      {},       {}};
+  AssessmentTables t{
+      "paper", "DILQRC", {"CCPIDC (manual): fixed controller x", "DILQRC: tuned"}, {}, {}, {}, {}};
   t.table3.push_back(
       {"horizontal", 3118.053, 5.6496, {32.5557, 387.6473, 7.8642}, 23.4928, 538.933, 0.94});
   t.table3.push_back({"vertical", 2497.428, 0.072, {208.9, 1106.6, 22.1}, 186.28, kNaN, kNaN});
@@ -355,6 +355,55 @@ TEST(Tables, DataRoundTripsAndTablesMdIsRenderedFromIt) {
   EXPECT_EQ(j["runs"][0]["st"].get<double>(), 12);
   EXPECT_EQ(j["runs"][0]["paper_st"].get<double>(), 1.83);
   EXPECT_EQ(j["table3"][0]["Q11"].get<double>(), 3118.053);
+}
+
+// The explanations (why ours differs, measured by the assessment) round-trip and are rendered
+// as their own section after the tables: the tables part of tables.md is unchanged.
+TEST(Tables, ExplanationsRoundTripAsASeparateSection) {
+  const fs::path d = freshDir("tables-explained");
+  AssessmentTables t = sampleTables();
+  const std::string plain = tablesMarkdown(t);
+  Explanations& e = t.explanations;
+  e.ratios.push_back({"Table 4 (paper_step)", "horizontal", {"rt", "st"}, {2.28 / 1.22, kNaN}});
+  e.ridge.push_back({"horizontal", "as tuned", 3118.053, 5.6496, 3.5, 0});
+  e.ridge.push_back({"horizontal", "Q11/R x 2 (Q11 scaled)", 6236.106, 5.6496, 3.75, 0.25});
+  e.quantisation.push_back({"paper_step", "horizontal", 4096, 278.98, 60.5, 1 - 60.5 / 278.98});
+  e.margins.push_back({"horizontal", 11.12, 10.5, 14, -2.88, 40.0, 38.5, 175, -135});
+  e.findings = {"Only Q11/R matters on the ridge."};
+  writeTables(d, t);
+  const AssessmentTables r = readTables(d);
+  const std::string md = tablesMarkdown(r);
+  EXPECT_EQ(md, tablesMarkdown(t));
+  EXPECT_EQ(md.substr(0, plain.size()), plain);  // the tables as before, then the section
+  EXPECT_EQ(md.substr(plain.size(), 64).rfind("## Why ours differs from the paper", 0), 0u)
+      << md.substr(plain.size());
+  ASSERT_EQ(r.explanations.ratios.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.explanations.ratios[0].ratio[0], 2.28 / 1.22);
+  EXPECT_TRUE(std::isnan(r.explanations.ratios[0].ratio[1]));
+  EXPECT_EQ(r.explanations.ridge[1].delta, 0.25);
+  EXPECT_DOUBLE_EQ(r.explanations.quantisation[0].share, 1 - 60.5 / 278.98);
+  EXPECT_EQ(r.explanations.margins[0].pm_gap, -135);
+  EXPECT_EQ(r.explanations.findings, e.findings);
+  EXPECT_NE(md.find("| Table 4 (paper_step) | horizontal | 1.87 | – |  |  |  |  |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| horizontal | Q11/R x 2 (Q11 scaled) | 6236.106 | 5.6496 | 1103.8 | "
+                    "3.7500 | +0.2500 |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| paper_step | horizontal | 4096 | 278.98 | 60.50 | 78.3 % |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| horizontal | 11.12 | 10.50 | 14 | -2.88 | 40.0 | 38.5 | 175 | -135.0 |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("- Only Q11/R matters on the ridge.\n"), std::string::npos);
+  // A file without explanations (written before they existed) reads as none.
+  auto j = nlohmann::json::parse(slurp(d / "tables.json"));
+  j.erase("explanations");
+  writeJsonFile(d / "tables.json", j);
+  EXPECT_TRUE(readTables(d).explanations.empty());
+  EXPECT_EQ(tablesMarkdown(readTables(d)), plain);
 }
 
 TEST(Identification, RecordRoundTrips) {
