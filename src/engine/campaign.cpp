@@ -342,9 +342,9 @@ void writeBestFiles(const config::CampaignFile& c, const fs::path& dir, const st
   // campaign's spread over its sampled models is in robust.json).
   config::CampaignFile nominal = c;
   nominal.uncertainty.models = 0;
-  const CandidateScore fin =
-      ctx.models == 0 ? scoreCandidate(tuned, ctx, Phase::Joint)
-                      : scoreCandidate(tuned, prepareContext(nominal), Phase::Joint);
+  const CandidateScore fin = ctx.models == 0
+                                 ? scoreCandidate(tuned, ctx, Phase::Joint)
+                                 : scoreCandidate(tuned, prepareContext(nominal), Phase::Joint);
   auto plane = [](const PlaneSummary& s) {
     return results::ScenarioOutcome::Plane{s.st, s.ov, s.iae};
   };
@@ -367,6 +367,10 @@ void writeBestFiles(const config::CampaignFile& c, const fs::path& dir, const st
               "The best candidate has no valid design: " + why + "\n");
     return;
   }
+  // The tuned design's linear analysis (margins continuous and sampled, Bode data) for the
+  // report of any campaign (an assessment writes the same files again).
+  if (bc.kind == config::ControllerFile::Kind::Dilqrc && !bc.dilqrc.design.planes.empty())
+    (void)analyzeDesign(bc.dilqrc.design, dir / results::file::kAnalysisDir, true);
   for (const auto& s : c.scenarios) {
     const auto t0 = std::chrono::steady_clock::now();
     const Evaluation ev = evaluate(s.scenario, *built, /*record_full=*/true);

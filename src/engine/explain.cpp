@@ -170,12 +170,15 @@ std::vector<std::string> findings(const results::Explanations& e, const std::str
           sep + util::format("%.3g (%s)", maxAbsDelta(e.ridge, r.plane, "other"), r.plane.c_str());
     }
     f.push_back(
-        "Only Q11/R matters on the ridge: scaling Q11 and R together by 0.1 or 10 "
+        "Along the Q11/R ridge only the ratio matters: scaling Q11 and R together by 0.1 or 10 "
         "changes the campaign's cost by at most " +
-        kept + "; changing the ratio by 0.5 or 2 changes it by up to " + ratio +
-        "; the other weights at 1 % of Q11 by " + other +
-        ". The absolute Q11 and R of Table 3 are therefore arbitrary along the ridge; "
-        "compare Q11/R.");
+        kept +
+        " (the gains depend on Q11/R alone), so Table 3's absolute Q11 and R are arbitrary and "
+        "Q11/R is what to compare; changing the ratio by 0.5 or 2 changes it by up to " +
+        ratio +
+        ". The other weights (zero in Table 3, not searched) set to 1 % of Q11 change it "
+        "by " +
+        other + ".");
   }
   if (!e.quantisation.empty()) {
     std::string parts;

@@ -57,6 +57,8 @@ void closedRunSection(Ctx& c);
 void openRunSection(Ctx& c);
 void campaignSection(Ctx& c);
 void evaluationSection(Ctx& c, const fs::path& edir, int level);
+/// A campaign without an assessment: the tuned controller's runs in best/<scenario>/.
+void bestRunsSection(Ctx& c, const fs::path& bdir, int level);
 void compareSection(Ctx& c);
 void bodeSection(Ctx& c, const fs::path& adir, int level);
 void identificationSection(Ctx& c);

@@ -102,6 +102,8 @@ void sections(Ctx& c) {
       campaignSection(c);
       if (fs::is_directory(c.dir / rf::kEvaluation))
         evaluationSection(c, c.dir / rf::kEvaluation, 2);
+      else if (fs::is_directory(c.dir / rf::kBestRuns))
+        bestRunsSection(c, c.dir / rf::kBestRuns, 2);
       if (fs::is_directory(c.dir / rf::kAnalysisDir) || hasPart(c.manifest, "analysis"))
         bodeSection(c, c.dir / rf::kAnalysisDir, 2);
       return;

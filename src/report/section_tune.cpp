@@ -291,6 +291,32 @@ void evaluationSection(Ctx& c, const fs::path& edir, int level) {
   if (fs::is_directory(edir / rf::kObserver)) observerSection(c, edir / rf::kObserver, level + 1);
 }
 
+void bestRunsSection(Ctx& c, const fs::path& bdir, int level) {
+  std::vector<ClosedRun> runs;
+  std::vector<std::string> stems;
+  for (const auto& d : subdirs(bdir))
+    if (results::hasManifest(d)) {
+      runs.push_back(loadClosed(c, d, "tuned"));
+      stems.push_back(d.filename().string());
+    }
+  if (runs.empty()) {
+    if (fs::exists(bdir / "NOT_SIMULATED.txt")) c.note(slurp(bdir / "NOT_SIMULATED.txt"));
+    return;
+  }
+  c.doc.heading(level, "The tuned controller on the campaign's scenarios");
+  c.doc.paragraph(
+      "The campaign has no `assess:` section: the tuned controller's runs on its own scenarios "
+      "(`best/`), on their nominal models. No paper columns: the campaign does not name the "
+      "paper's experiments.");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::vector<ClosedRun> one{runs[i]};
+    c.doc.heading(level + 1, "Scenario " + stems[i]);
+    metricsTable(c, one, "Metrics per plane, " + stems[i]);
+    responseFigure(c, one, stems[i], stems[i] + " (tuned)");
+    controlFigure(c, one, stems[i], stems[i] + " (tuned)");
+  }
+}
+
 void campaignSection(Ctx& c) {
   c.doc.heading(2, "Run");
   std::vector<std::vector<std::string>> rows = {{"kind", "tuning campaign (`tras tune`)"},

@@ -137,7 +137,7 @@ TextTable ridgeText(const Explanations& e) {
               {}};
   for (const auto& r : e.ridge)
     x.rows.push_back({r.plane, r.variation, fmt(r.Q11, 3), fmt(r.R, 4), fmt(r.Q11 / r.R, 1),
-                      fmt(r.cost, 4), util::format("%+.4f", r.delta)});
+                      fmt(r.cost, 4), util::format("%+.3g", r.delta)});
   return x;
 }
 

@@ -387,8 +387,9 @@ TEST(Assessment, RunsBaselinesAndLaysOutThePaperTables) {
   ASSERT_EQ(delta.size(), 12u) << ex["ridge"].dump();
   for (const char* p : {"horizontal", "vertical"}) {
     const std::string k = p;
-    EXPECT_LT(std::abs(delta[k + ": Q11 and R x 10 (ratio kept)"]), 1e-9) << p;
-    EXPECT_LT(std::abs(delta[k + ": Q11 and R x 0.1 (ratio kept)"]), 1e-9) << p;
+    // the same gains up to the Riccati solver's rounding (measured: < 5e-9)
+    EXPECT_LT(std::abs(delta[k + ": Q11 and R x 10 (ratio kept)"]), 1e-6) << p;
+    EXPECT_LT(std::abs(delta[k + ": Q11 and R x 0.1 (ratio kept)"]), 1e-6) << p;
     EXPECT_GT(std::abs(delta[k + ": Q11/R x 2 (Q11 scaled)"]), 1e-3) << p;
   }
   // ... the TV without encoder quantisation (the scenario has 4096 counts/turn) ...
@@ -406,7 +407,8 @@ TEST(Assessment, RunsBaselinesAndLaysOutThePaperTables) {
   EXPECT_NEAR(g["pm_gap"].get<double>(), g["pm_continuous"].get<double>() - 175, 1e-12);
   EXPECT_TRUE(g["gm_sampled"].is_number());
   EXPECT_NE(a.tables_markdown.find("## Why ours differs from the paper"), std::string::npos);
-  EXPECT_NE(a.tables_markdown.find("Only Q11/R matters on the ridge"), std::string::npos);
+  EXPECT_NE(a.tables_markdown.find("Along the Q11/R ridge only the ratio matters"),
+            std::string::npos);
 }
 
 TEST(Comparison, TableOverTunersAndSeeds) {

@@ -341,6 +341,72 @@ TEST(Report, CampaignRunOverlaysControllersTunersAndRendersTheTables) {
     EXPECT_TRUE(figure(r, fig)) << fig;
 }
 
+// A user's campaign without `assess:`: the tuned controller's responses, controls and margins
+// on its own scenarios (best/, analysis/), no paper columns; the control axis is set by the
+// saturated signal (the unsaturated 1.5 is clipped and marked); the Bode phase is unwrapped.
+TEST(Report, CampaignWithoutAssessmentShowsTheTunedRunsAndMargins) {
+  const bool gp = haveGnuplot();
+  const fs::path d = freshDir("campaign-own");
+  writeFile(d / "own.yaml", "format: tras-campaign/1\nname: own\n");
+  writeClosedRun(d / "best" / "my_step", "my-step", "dilqrc_own", "dilqrc", 1.0, false);
+  fs::create_directories(d / "analysis");
+  writeFreqResp(d / "analysis" / "horizontal_freqresp.csv", 2.0);
+  // the loop phase wrapped into (-180, 180] as a solver may return it
+  std::vector<double> unwrapped;
+  {
+    const auto t = readTable((d / "analysis" / "horizontal_freqresp.csv").string());
+    ASSERT_TRUE(t);
+    unwrapped = t->numbers("loop_phase_deg");
+    std::ofstream f(d / "analysis" / "horizontal_freqresp.csv");
+    f << "w_rad_s,loop_mag_db,loop_phase_deg,closed_loop_mag_db,closed_loop_phase_deg\n";
+    f.precision(12);
+    const auto w = t->numbers("w_rad_s"), lm = t->numbers("loop_mag_db"),
+               cm = t->numbers("closed_loop_mag_db"), cp = t->numbers("closed_loop_phase_deg");
+    for (std::size_t i = 0; i < w.size(); ++i)
+      f << w[i] << "," << lm[i] << "," << (unwrapped[i] <= -180 ? unwrapped[i] + 360 : unwrapped[i])
+        << "," << cm[i] << "," << cp[i] << "\n";
+  }
+  writeFile(d / "analysis" / "analysis.json",
+            "{\"design_file\":\"x.yaml\",\"name\":\"best_design\",\"planes\":{\"horizontal\":{"
+            "\"bandwidth\":1.234,\"plant\":\"model inteco.yaml at (0, 0)\",\"margins\":{"
+            "\"gain_margin_db\":9.5424,\"gm_frequency\":1.41421,\"phase_margin_deg\":32.6,"
+            "\"pm_frequency\":0.7494},\"sampled\":{\"margins\":{\"gain_margin_db\":8.25,"
+            "\"gm_frequency\":1.3,\"phase_margin_deg\":30.5,\"pm_frequency\":0.75}},"
+            "\"paper\":{\"bandwidth\":1.43,\"gain_margin_db\":14,\"phase_margin_deg\":175}}}}\n");
+  writeManifest(d, results::RunKind::Tune, "own");
+
+  const ReportResult r = writeReport(d.string());
+  const std::string md = slurp(d / "report.md");
+  EXPECT_NE(md.find("The tuned controller on the campaign's scenarios"), std::string::npos) << md;
+  EXPECT_NE(md.find("| tuned | horizontal | 2.20 |"), std::string::npos) << md;
+  // margins continuous and sampled; a design on a model file: no paper columns
+  EXPECT_NE(md.find("| horizontal | 1.234 | 9.54 at 1.41 rad/s | 32.60 at 0.749 rad/s | 8.25 at "
+                    "1.3 rad/s | 30.50 at 0.75 rad/s |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("paper GM"), std::string::npos) << md;
+  EXPECT_EQ(md.find("Tables 4 and 5"), std::string::npos);
+  // the control axis: the saturated range [~0, 1] + 10 %, the spike to 1.5 clipped
+  const std::string cgp = slurp(d / "figures" / "control_my_step.gp");
+  EXPECT_NE(cgp.find("set yrange [-0.0999"), std::string::npos) << cgp;
+  EXPECT_NE(cgp.find(":1.09999"), std::string::npos) << cgp;
+  const auto cb = readDat(d / "figures" / "control_my_step.dat");
+  const Block* clip = findBlock(cb, 1, "tuned: u_h beyond the axis (clipped)");
+  ASSERT_TRUE(clip);
+  EXPECT_NEAR(clip->y.front(), 1.09999, 1e-4);  // u_h(0) = 1.5 drawn at the edge
+  EXPECT_NE(md.find("clipped and marked at the edge (red triangles): (a) up to |u| = 1.5"),
+            std::string::npos)
+      << md;
+  // the Bode phase as MATLAB draws it: unwrapped, no jump to +180
+  const auto bb = readDat(d / "figures" / "bode_horizontal.dat");
+  const Block* lp = findBlock(bb, 2, "loop L");
+  ASSERT_TRUE(lp);
+  ASSERT_EQ(lp->y.size(), unwrapped.size());
+  for (std::size_t i = 0; i < unwrapped.size(); i += 50) EXPECT_NEAR(lp->y[i], unwrapped[i], 1e-6);
+  EXPECT_LT(lp->y.back(), -180);
+  if (gp) EXPECT_TRUE(figure(r, "control_my_step"));
+}
+
 TEST(Report, IdentificationRunRendersItsRecordAndShowsFitsAndResiduals) {
   const fs::path d = freshDir("identify");
   {

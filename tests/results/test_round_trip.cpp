@@ -388,7 +388,7 @@ TEST(Tables, ExplanationsRoundTripAsASeparateSection) {
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| horizontal | Q11/R x 2 (Q11 scaled) | 6236.106 | 5.6496 | 1103.8 | "
-                    "3.7500 | +0.2500 |\n"),
+                    "3.7500 | +0.25 |\n"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| paper_step | horizontal | 4096 | 278.98 | 60.50 | 78.3 % |\n"),
