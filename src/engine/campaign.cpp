@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
 
 #include "engine/batch.hpp"
 #include "engine/problem.hpp"
+#include "engine/requirement_status.hpp"
 #include "engine/robust_spread.hpp"
 #include "engine/run_record.hpp"
 #include "results/journal.hpp"
@@ -308,6 +310,35 @@ std::pair<fs::path, std::shared_ptr<const util::DirLock>> openRunDir(const confi
   return {dir, std::move(lock)};
 }
 
+/// requirements.json: which requirements bind on the tuned controller (engine/requirement_status).
+void writeRequirementStatus(const fs::path& dir, const ControllerSpec& tuned,
+                            const CampaignContext& ctx, const CampaignResult& res,
+                            const std::vector<TunedRun>& runs) {
+  std::vector<LoopAnalysis> loops;
+  try {
+    if (tuned.kind == ControllerSpec::Kind::Ccpidc) {
+      if (ctx.ccpidc_model) loops.push_back(analyzeCcpidc(tuned.ccpidc, *ctx.ccpidc_model));
+    } else {
+      loops = analyzeSampledLoops(buildController(tuned));
+    }
+  } catch (const std::exception&) {
+    // no analysis (no hover trim): the loop requirements show no value (not met)
+  }
+  std::map<std::string, std::size_t> violated;
+  std::size_t evaluations = 0, feasible = 0;
+  std::vector<std::string> planes;  // the phases' planes (a joint phase: both)
+  bool joint = false;
+  for (const auto& p : res.phases) {
+    for (const auto& [k, n] : p.violated_counts) violated[k] += n;
+    evaluations += p.evaluations, feasible += p.feasible_evaluations;
+    joint = joint || p.phase == Phase::Joint;
+    planes.push_back(phaseName(p.phase));
+  }
+  if (joint) planes.clear();
+  results::writeRequirementsRecord(dir, requirementStatus(ctx.requirements, loops, runs, planes,
+                                                          violated, evaluations, feasible));
+}
+
 /// best_controller.yaml (+ best_design.yaml), best.json and best/<scenario>/ of a finished run.
 void writeBestFiles(const config::CampaignFile& c, const fs::path& dir, const std::string& hash,
                     const CampaignResult& res, const ControllerSpec& tuned,
@@ -371,13 +402,16 @@ void writeBestFiles(const config::CampaignFile& c, const fs::path& dir, const st
   // report of any campaign (an assessment writes the same files again).
   if (bc.kind == config::ControllerFile::Kind::Dilqrc && !bc.dilqrc.design.planes.empty())
     (void)analyzeDesign(bc.dilqrc.design, dir / results::file::kAnalysisDir, true);
+  std::vector<TunedRun> runs;
   for (const auto& s : c.scenarios) {
     const auto t0 = std::chrono::steady_clock::now();
     const Evaluation ev = evaluate(s.scenario, *built, /*record_full=*/true);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     writeClosedLoopRun(dir / "best" / fs::path(s.file).stem(), s.scenario, bc, ev, wall);
+    runs.push_back({fs::path(s.file).stem().string(), ev.horizontal, ev.vertical, ev.failed});
   }
+  if (ctx.requirements.any()) writeRequirementStatus(dir, tuned, ctx, res, runs);
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {

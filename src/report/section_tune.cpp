@@ -5,9 +5,11 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "report/paper.hpp"
 #include "report/section_simulate.hpp"
+#include "results/campaign_checks.hpp"
 #include "results/journal.hpp"
 #include "results/names.hpp"
 #include "results/tables.hpp"
@@ -171,6 +173,70 @@ void bestSection(Ctx& c, int level) {
     c.doc.table(
         {"scenario", "status", "cost (both planes)", "ST horizontal [s]", "ST vertical [s]"}, sr,
         "The tuned controller on the campaign's scenarios");
+}
+
+/// Which requirements bind (requirements.json): the tuned controller's worst value against
+/// each bound, and how often each failed over the campaign.
+void requirementsSection(Ctx& c, int level) {
+  std::optional<results::RequirementsRecord> r;
+  try {
+    r = results::readRequirementsRecord(c.dir);
+  } catch (const std::exception& e) {
+    c.note(e.what());
+    return;
+  }
+  if (!r) return;
+  c.doc.heading(level, "Requirements");
+  c.doc.paragraph(
+      std::string(r->feasible ? "The tuned controller meets every requirement"
+                              : "The tuned controller does NOT meet every requirement") +
+      "; " + std::to_string(r->feasible_evaluations) + " of " + std::to_string(r->evaluations) +
+      " evaluations of the campaign were feasible. A requirement binds when it is met within " +
+      fmt(100 * results::kBindingSlack, "%.0f") +
+      " % of its bound. Margins: the sampled loop (the discrete loop the rig runs) on the design "
+      "model, loop broken at the plant input.");
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& x : r->rows) {
+    const std::string status = !x.met ? "VIOLATED" : x.binding ? "met, binds" : "met";
+    rows.push_back(
+        {x.requirement, x.where, fmt(x.value, "%.4g"),
+         std::string(x.lower_bound ? "≥ " : "≤ ") + fmt(x.bound, "%.4g"), status,
+         std::to_string(x.violated_evaluations) + " of " + std::to_string(r->evaluations)});
+  }
+  c.doc.table(
+      {"requirement", "worst at", "tuned value", "bound", "status", "evaluations violating it"},
+      rows, "The tuned controller's requirements (requirements.json)");
+}
+
+/// The spread over the sampled models (robust.json): median and worst per metric, per
+/// controller (base, nominal best, robust best).
+void robustSection(Ctx& c, int level) {
+  std::optional<results::RobustSpreadRecord> r;
+  try {
+    r = results::readRobustSpread(c.dir);
+  } catch (const std::exception& e) {
+    c.note(e.what());
+    return;
+  }
+  if (!r) return;
+  c.doc.heading(level, "Robustness over " + std::to_string(r->models) + " sampled models");
+  std::vector<std::vector<std::string>> cost;
+  for (const auto& [label, s] : r->cost)
+    cost.push_back({label, fmt(s.median, "%.4g"), fmt(s.worst, "%.4g")});
+  c.doc.table({"controller", "cost median", "cost worst"}, cost,
+              "The campaign's cost (both planes) over the sampled models (robust.json)");
+  std::vector<std::vector<std::string>> rows;
+  auto mw = [](const results::SpreadCell& s, const char* f) {
+    return fmt(s.median, f) + " / " + fmt(s.worst, f);
+  };
+  for (const auto& x : r->rows)
+    rows.push_back({x.controller, x.scenario, x.plane, mw(x.st, "%.3g"), mw(x.ov, "%.3g"),
+                    mw(x.iae, "%.3g"), mw(x.tv, "%.4g"), std::to_string(x.failed_runs)});
+  c.doc.table({"controller", "scenario", "plane", "ST [s] median / worst", "OV [%] median / worst",
+               "IAE median / worst", "TV median / worst", "failed runs"},
+              rows,
+              "Spread of each metric over the sampled models: the tuned (robust) controller vs "
+              "the nominal one and the base");
 }
 
 void journalSummary(Ctx& c, std::vector<std::vector<std::string>>& rows) {
@@ -343,6 +409,8 @@ void campaignSection(Ctx& c) {
     }
   }
   bestSection(c, 2);
+  requirementsSection(c, 2);
+  robustSection(c, 2);
   convergenceSection(c, 2);
 }
 

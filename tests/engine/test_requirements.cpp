@@ -15,6 +15,7 @@
 #include "engine/campaign.hpp"
 #include "engine/loop_analysis.hpp"
 #include "engine/requirements.hpp"
+#include "results/campaign_checks.hpp"
 #include "results/journal.hpp"
 #include "step_fixture.hpp"
 #include "util/error.hpp"
@@ -195,6 +196,23 @@ TEST(Requirements, MarginRequirementNeverReturnsAnInfeasibleBest) {
   std::ifstream in(fs::path(rc.run_dir) / "best.json");
   const json bj = json::parse(in);
   EXPECT_TRUE(bj.at("phases")[0].at("requirements").at("feasible").get<bool>());
+  // requirements.json: the tuned controller's worst PM (sampled loop) against the bound, and
+  // how many evaluations violated it.
+  const auto rr = results::readRequirementsRecord(rc.run_dir);
+  ASSERT_TRUE(rr);
+  EXPECT_TRUE(rr->feasible);
+  EXPECT_EQ(rr->evaluations, all.size());
+  EXPECT_EQ(rr->feasible_evaluations, feasible);
+  ASSERT_EQ(rr->rows.size(), 1u);
+  const auto& pmr = rr->rows[0];
+  EXPECT_EQ(pmr.requirement, "phase_margin");
+  EXPECT_TRUE(pmr.lower_bound && pmr.met);
+  EXPECT_NEAR(pmr.bound, bound, 1e-6);
+  EXPECT_EQ(pmr.value, engine::analyzeLoops(b)[0].phase_margin_deg);
+  EXPECT_EQ(pmr.where, engine::analyzeLoops(b)[0].name);
+  EXPECT_EQ(pmr.binding, pmr.value - bound < results::kBindingSlack * bound);
+  EXPECT_EQ(pmr.violated_evaluations, all.size() - feasible);
+  EXPECT_FALSE(results::readRequirementsRecord(rf.run_dir));  // no requirements: no file
   // Unconstrained runs write neither.
   const auto jf = results::readJournal((fs::path(rf.run_dir) / "journal.jsonl").string());
   EXPECT_FALSE(jf.evals.front().contains("violation"));
@@ -230,6 +248,28 @@ TEST(Requirements, NoFeasibleCandidateIsReportedWithTheMostViolatedRequirement) 
   const json bj = json::parse(in);
   EXPECT_EQ(bj.at("phases")[0].at("requirements").at("most_violated").get<std::string>(),
             "settling_time (8 of 8 evaluations)");
+  // requirements.json: the settling-time bound is violated by the tuned controller's slowest
+  // plane (its full run in best/), and by all 8 evaluations.
+  const auto rr = results::readRequirementsRecord(r.run_dir);
+  ASSERT_TRUE(rr);
+  EXPECT_FALSE(rr->feasible);
+  bool st_found = false;
+  for (const auto& x : rr->rows)
+    if (x.requirement == "settling_time") {
+      st_found = true;
+      EXPECT_FALSE(x.met);
+      EXPECT_FALSE(x.lower_bound);
+      EXPECT_EQ(x.bound, 0.05);
+      EXPECT_EQ(x.violated_evaluations, 8u);
+      EXPECT_NE(x.where.find(": "), std::string::npos) << x.where;
+      EXPECT_TRUE(!std::isfinite(x.value) || x.value > 0.05) << x.value;
+    }
+  EXPECT_TRUE(st_found);
+  std::size_t names = 0;
+  for (const auto& x : rr->rows)
+    names += x.requirement == "stability" || x.requirement == "gain_margin" ||
+             x.requirement == "phase_margin";
+  EXPECT_EQ(names, 3u);  // safety: export = stability + both margins
 }
 
 TEST(Requirements, BadSectionsAreRefused) {

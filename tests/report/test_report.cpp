@@ -10,6 +10,7 @@
 #include "report/paper.hpp"
 #include "report/report.hpp"
 #include "report/table.hpp"
+#include "results/campaign_checks.hpp"
 #include "results/identification.hpp"
 #include "results/tables.hpp"
 #include "results/tuning_files.hpp"
@@ -373,6 +374,20 @@ TEST(Report, CampaignWithoutAssessmentShowsTheTunedRunsAndMargins) {
             "\"pm_frequency\":0.7494},\"sampled\":{\"margins\":{\"gain_margin_db\":8.25,"
             "\"gm_frequency\":1.3,\"phase_margin_deg\":30.5,\"pm_frequency\":0.75}},"
             "\"paper\":{\"bandwidth\":1.43,\"gain_margin_db\":14,\"phase_margin_deg\":175}}}}\n");
+  // Requirements and the robust spread (issue 14): which bind, the spread over the models.
+  results::RequirementsRecord req;
+  req.evaluations = 40, req.feasible_evaluations = 12;
+  req.rows = {{"phase_margin", "horizontal", 31.2, 30, true, true, true, 28},
+              {"settling_time", "my_step: vertical", 2.5, 4, false, true, false, 5}};
+  results::writeRequirementsRecord(d, req);
+  const std::string m = "{\"median\":1.5,\"worst\":2.25,\"min\":1,\"mean\":1.6}";
+  const std::string plane =
+      "{\"st\":" + m + ",\"ov\":" + m + ",\"iae\":" + m + ",\"tv\":" + m + ",\"failed_runs\":1}";
+  writeFile(d / "robust.json",
+            "{\"models\":16,\"controllers\":[{\"label\":\"robust\",\"cost_both_planes\":{"
+            "\"aggregated\":3,\"per_model\":{\"median\":3.5,\"worst\":4.75,\"min\":2,\"mean\":3}},"
+            "\"scenarios\":[{\"scenario\":\"my_step.yaml\",\"planes\":{\"horizontal\":" +
+                plane + ",\"vertical\":" + plane + "}}]}]}\n");
   writeManifest(d, results::RunKind::Tune, "own");
 
   const ReportResult r = writeReport(d.string());
@@ -385,6 +400,19 @@ TEST(Report, CampaignWithoutAssessmentShowsTheTunedRunsAndMargins) {
             std::string::npos)
       << md;
   EXPECT_EQ(md.find("paper GM"), std::string::npos) << md;
+  EXPECT_NE(md.find("12 of 40 evaluations of the campaign were feasible"), std::string::npos);
+  EXPECT_NE(md.find("| phase_margin | horizontal | 31.2 | ≥ 30 | met, binds | 28 of 40 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| settling_time | my_step: vertical | 2.5 | ≤ 4 | met | 5 of 40 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Robustness over 16 sampled models"), std::string::npos);
+  EXPECT_NE(md.find("| robust | 3.5 | 4.75 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| robust | my_step.yaml | vertical | 1.5 / 2.25 | 1.5 / 2.25 | 1.5 / 2.25 | "
+                    "1.5 / 2.25 | 1 |"),
+            std::string::npos)
+      << md;
   EXPECT_EQ(md.find("Tables 4 and 5"), std::string::npos);
   // the control axis: the saturated range [~0, 1] + 10 %, the spike to 1.5 clipped
   const std::string cgp = slurp(d / "figures" / "control_my_step.gp");
