@@ -259,9 +259,10 @@ void controlFigure(Ctx& c, const std::vector<ClosedRun>& runs, const std::string
         const auto u = r.traces->numbers("u_" + s);
         pa.series.push_back(
             {r.label + ": u_" + s + " (unsaturated)", t, u, lineStyle(colour, 1.0, 2)});
-        if (axis.clipped)
-          pa.series.push_back({r.label + ": u_" + s + " beyond the axis (clipped)", t,
-                               clippedMarks(u, axis), "points pt 9 ps 0.6 lc rgb \"#d62728\""});
+        const auto marks = clippedMarks(u, axis);
+        if (std::any_of(marks.begin(), marks.end(), [](double v) { return !std::isnan(v); }))
+          pa.series.push_back({r.label + ": u_" + s + " beyond the axis (clipped)", t, marks,
+                               "points pt 9 ps 0.6 lc rgb \"#d62728\""});
       }
       if (r.traces->has("u_" + s + "_sat"))
         pa.series.push_back({r.label + ": u_" + s + " saturated", t,
