@@ -690,6 +690,10 @@ TEST(Cli, AnalyzeWritesAnalysisJsonAndPaperColumnOnlyForPaperPlants) {
                    out),
             0);
   EXPECT_NE(out.find("paper s.7"), std::string::npos) << out;
+  // margins labelled: the continuous design-model loop and the sampled loop the rig runs
+  EXPECT_NE(out.find("continuous loop at the plant input:"), std::string::npos) << out;
+  EXPECT_NE(out.find("sampled loop, as the rig runs (Ts 0.01):"), std::string::npos) << out;
+  EXPECT_NE(out.find("gain margin [dB] (c)"), std::string::npos) << out;
   EXPECT_TRUE(fs::exists(d / "paper" / "analysis.json"));
   EXPECT_NE(slurp(d / "paper" / "analysis.json").find("\"planes\""), std::string::npos);
   ASSERT_EQ(runOut("analyze " + kSrc + "/scenarios/designs/inteco_hover.yaml --out " +
@@ -701,4 +705,18 @@ TEST(Cli, AnalyzeWritesAnalysisJsonAndPaperColumnOnlyForPaperPlants) {
   EXPECT_EQ(out.find("paper's estimates"), std::string::npos) << out;
   EXPECT_TRUE(fs::exists(d / "hover" / "analysis.json"));
   EXPECT_EQ(run("report " + (d / "hover").string() + " --no-figures --quiet"), 0);
+  // the report likewise: continuous and sampled margins, no paper columns for this design
+  const std::string md = slurp(d / "hover" / "report.md");
+  EXPECT_NE(md.find("| GM continuous [dB] | PM continuous [deg] | GM sampled [dB] |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("paper GM"), std::string::npos) << md;
+  // export's printout labels its margins too
+  ASSERT_EQ(runOut("export " + kSrc + "/scenarios/controllers/dilqrc_paper.yaml --out " +
+                       (d / "gains").string() + " --format json --force",
+                   out),
+            0)
+      << out;
+  EXPECT_NE(out.find("(sampled: the discrete loop the rig runs)"), std::string::npos) << out;
+  EXPECT_NE(out.find("continuous design-model loop: GM"), std::string::npos) << out;
 }

@@ -30,6 +30,9 @@ TEST(Readme, CarriesTheCurrentDocsAndTheControllersFacts) {
   EXPECT_EQ(r.find("`g.mat`"), std::string::npos);  // not written
   EXPECT_NE(r.find("Safety checks FAILED; exported with --force"), std::string::npos);
   EXPECT_NE(r.find("vertical: phase margin"), std::string::npos);
+  // margins labelled sampled (the discrete loop the rig runs) and continuous
+  EXPECT_NE(r.find("**sampled** = the discrete loop the rig runs"), std::string::npos);
+  EXPECT_NE(r.find(" deg (sampled); continuous: gain margin "), std::string::npos) << r;
   // The hover trim of the vertical plane (u0) and its rotor-speed trim (y0) are listed.
   EXPECT_NE(r.find(tras::runtime::json::formatNumber(gs.gains.blocks[1].u0[0])), std::string::npos);
   EXPECT_NE(r.find(tras::runtime::json::formatNumber(gs.gains.blocks[1].y0[1])), std::string::npos);
