@@ -4,9 +4,9 @@
 // the campaign's cost with the tuned weights varied along and off the Q11/R ridge, the share of
 // the total variation due to encoder quantisation (the tuned controller re-run without it), and
 // how far the section 7 margins are from the paper's.
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+#include "results/json_util.hpp"  // the analysis JSON is the run files' vocabulary
 
 #include "config/campaign_file.hpp"
 #include "config/controller_file.hpp"
