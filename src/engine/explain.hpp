@@ -6,11 +6,11 @@
 // how far the section 7 margins are from the paper's.
 #include <string>
 #include <vector>
-#include "results/json_util.hpp"  // the analysis JSON is the run files' vocabulary
 
 #include "config/campaign_file.hpp"
 #include "config/controller_file.hpp"
 #include "engine/controller_spec.hpp"
+#include "results/json_util.hpp"  // the analysis JSON: the run files' vocabulary
 #include "results/tables.hpp"
 
 namespace tras::engine {
