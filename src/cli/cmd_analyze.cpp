@@ -35,7 +35,7 @@ struct Options {
 };
 
 void printMargins(const char* what, const control::Margins& m) {
-  std::printf("  %-38s GM %7.2f dB at %8.4g rad/s, PM %7.2f deg at %8.4g rad/s\n", what,
+  std::printf("  %-40s GM %7.2f dB at %8.4g rad/s, PM %7.2f deg at %8.4g rad/s\n", what,
               m.gain_margin_db, m.gm_frequency, m.phase_margin_deg, m.pm_frequency);
 }
 
