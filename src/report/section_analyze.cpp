@@ -111,12 +111,12 @@ void bodeFigure(Ctx& c, const std::string& p, const Table& t, const Marks& m) {
                             " to graph 1, first " + std::to_string(deg) +
                             " nohead dt 3 lc rgb \"#7f7f7f\"");
   f.panels = {pm, pp};
-  c.figure(f,
-           "Frequency response of the " + p +
-               " closed loop (r → α, Eq. 28) and of the loop broken at the plant input, "
-               "0.01–100 rad/s (cf. the paper's Fig. 5), with the bandwidth, the gain "
-               "crossover (PM) and the phase crossover (GM) marked; the phase unwrapped from the "
-               "low-frequency end, as MATLAB's bode draws it.");
+  c.figure(f, "Frequency response of the " + p +
+                  " closed loop (r → α, Eq. 28) and of the loop broken at the plant input, "
+                  "0.01–100 rad/s (cf. the paper's Fig. 5), with the bandwidth, the gain "
+                  "crossover (PM) and the phase crossover (GM) of the continuous loop marked; the "
+                  "phase unwrapped from the "
+                  "low-frequency end, as MATLAB's bode draws it.");
 }
 
 std::optional<results::AnalysisRecord> readAnalysisNoted(Ctx& c, const fs::path& adir) {
