@@ -21,5 +21,7 @@ void addIdentifyCommand(CLI::App& app, std::function<int()>& run);
 void addExportCommand(CLI::App& app, std::function<int()>& run);
 void addVerifyCommand(CLI::App& app, std::function<int()>& run);
 void addReportCommand(CLI::App& app, std::function<int()>& run);
+void addRigCommand(CLI::App& app, std::function<int()>& run);
+void addPlantCommand(CLI::App& app, std::function<int()>& run);
 
 }  // namespace tras::cli

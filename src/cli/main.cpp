@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   tras::cli::addExportCommand(app, run);
   tras::cli::addVerifyCommand(app, run);
   tras::cli::addReportCommand(app, run);
+  tras::cli::addRigCommand(app, run);
+  tras::cli::addPlantCommand(app, run);
   // A mistyped subcommand: CLI11 would only say that one is required.
   if (argc >= 2 && argv[1][0] != '-') {
     const std::string word = argv[1];

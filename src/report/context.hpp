@@ -60,5 +60,6 @@ void evaluationSection(Ctx& c, const fs::path& edir, int level);
 void compareSection(Ctx& c);
 void bodeSection(Ctx& c, const fs::path& adir, int level);
 void identificationSection(Ctx& c);
+void rigSection(Ctx& c);  ///< tras rig / tras plant runs (section_rig.cpp)
 
 }  // namespace tras::report

@@ -41,6 +41,10 @@ std::vector<std::string> kindsOf(const Ctx& c) {
       return {"identification"};
     case RunKind::Compare:
       return {"comparison"};
+    case RunKind::Rig:
+      return {"rig"};
+    case RunKind::Plant:
+      return {"plant"};
     case RunKind::Tune:
       if (fs::is_directory(c.dir / rf::kAnalysisDir)) return {"campaign", "analysis"};
       return {"campaign"};
@@ -63,6 +67,10 @@ std::string titleOf(const Ctx& c) {
       return "Identification " + id;
     case RunKind::Analyze:
       return "Frequency analysis " + id;
+    case RunKind::Rig:
+      return "Real-time rig run " + id;
+    case RunKind::Plant:
+      return "Real-time plant run " + id;
   }
   return "Run " + id;
 }
@@ -98,6 +106,9 @@ void sections(Ctx& c) {
       return identificationSection(c);
     case RunKind::Compare:
       return compareSection(c);
+    case RunKind::Rig:
+    case RunKind::Plant:
+      return rigSection(c);
     case RunKind::Tune:
       campaignSection(c);
       if (fs::is_directory(c.dir / rf::kEvaluation))

@@ -29,7 +29,9 @@ constexpr std::pair<RunKind, const char*> kKinds[] = {
     {RunKind::Tune, "tune"},
     {RunKind::Analyze, "analyze"},
     {RunKind::Identify, "identify"},
-    {RunKind::Compare, "compare"}};
+    {RunKind::Compare, "compare"},
+    {RunKind::Rig, "rig"},
+    {RunKind::Plant, "plant"}};
 
 std::string utcIso() {
   return util::isoUtc();

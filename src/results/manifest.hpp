@@ -10,9 +10,19 @@
 
 namespace tras::results {
 
-enum class RunKind { SimulateOpenLoop, SimulateClosedLoop, Tune, Analyze, Identify, Compare };
+enum class RunKind {
+  SimulateOpenLoop,
+  SimulateClosedLoop,
+  Tune,
+  Analyze,
+  Identify,
+  Compare,
+  Rig,
+  Plant
+};
 
-/// "simulate-open-loop", "simulate-closed-loop", "tune", "analyze", "identify", "compare".
+/// "simulate-open-loop", "simulate-closed-loop", "tune", "analyze", "identify", "compare", "rig",
+/// "plant".
 const char* kindName(RunKind k);
 /// The kind named `name`, or nullopt.
 std::optional<RunKind> parseKind(const std::string& name);
