@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/format.hpp"
 #include "config/scenario.hpp"
+#include "engine/evaluate.hpp"
 #include "results/manifest.hpp"
 #include "results/names.hpp"
 #include "results/rig_run.hpp"
@@ -72,7 +73,8 @@ int plantRun(const Options& o) {
   rig::PlantResult res;
   {
     rig::InterruptFlag intr;
-    res = rig::servePlant(s, sock, po, tr, timing, intr.flag());
+    res = rig::servePlant(s, engine::closedLoopInputs(s), engine::closedLoopOptions(s), sock, po,
+                          tr, timing, intr.flag());
   }
   if (res.reason == rig::StopReason::Mismatch) throw InputError(o.scenario, "Ts", res.detail);
 

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "engine/evaluate.hpp"
 #include "rig/clock.hpp"
 #include "sim/cvode.hpp"
 #include "sim/integrators.hpp"
@@ -145,12 +144,12 @@ void truncate(sim::ClosedLoopTrace& tr, std::size_t n) {
 
 }  // namespace
 
-PlantResult servePlant(const config::Scenario& s, UdpSocket& sock, const PlantOptions& o,
+PlantResult servePlant(const config::Scenario& s, const sim::ClosedLoopInputs& in,
+                       const sim::ClosedLoopOptions& run, UdpSocket& sock, const PlantOptions& o,
                        sim::ClosedLoopTrace& tr, std::vector<results::TimingRow>& timing,
                        const volatile std::sig_atomic_t* interrupted) {
   PlantResult res;
-  const engine::PreparedScenario p = engine::prepare(s, true);
-  const auto samples = static_cast<std::uint32_t>(p.inputs.r_h.size());
+  const auto samples = static_cast<std::uint32_t>(in.r_h.size());
   timing.clear();
   timing.reserve(samples);
   // Wait for the rig's Hello; check that it runs the same sample time and sample count.
@@ -198,11 +197,11 @@ PlantResult servePlant(const config::Scenario& s, UdpSocket& sock, const PlantOp
         const auto x0 = m.stateFrom(i.alpha_h, i.omega_h, i.w_h, i.alpha_v, i.omega_v, i.w_v);
         if (s.integrator.method == sim::Method::Cvode) {
           sim::CvodeStepper st(m, s.integrator.cvode);
-          sim::runClosedLoop(m, st, link, p.inputs, p.options, x0, tr);
+          sim::runClosedLoop(m, st, link, in, run, x0, tr);
         } else {
           sim::FixedStepper<std::decay_t<decltype(m)>> st(m, s.integrator.method,
                                                           s.integrator.substeps);
-          sim::runClosedLoop(m, st, link, p.inputs, p.options, x0, tr);
+          sim::runClosedLoop(m, st, link, in, run, x0, tr);
         }
         if (!link.stopped()) {
           if (tr.failed) {

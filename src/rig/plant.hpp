@@ -34,9 +34,11 @@ struct PlantResult {
   std::array<double, 2> final_command{0, 0};
 };
 
-/// Serves `s` on `sock` (already bound). `tr` receives the plant's closed-loop trace (truncated
+/// Serves `s` on `sock` (already bound) with the scenario's sampled inputs and run options
+/// (engine::closedLoopInputs / closedLoopOptions: references, disturbances, noise, limits). `tr` receives the plant's closed-loop trace (truncated
 /// at the stop), `timing` one row per sample. `interrupted` (a signal handler's flag) stops it.
-PlantResult servePlant(const config::Scenario& s, UdpSocket& sock, const PlantOptions& o,
+PlantResult servePlant(const config::Scenario& s, const sim::ClosedLoopInputs& in,
+                       const sim::ClosedLoopOptions& run, UdpSocket& sock, const PlantOptions& o,
                        sim::ClosedLoopTrace& tr, std::vector<results::TimingRow>& timing,
                        const volatile std::sig_atomic_t* interrupted);
 
