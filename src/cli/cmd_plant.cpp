@@ -76,6 +76,7 @@ int plantRun(const Options& o) {
     res = rig::servePlant(s, engine::closedLoopInputs(s), engine::closedLoopOptions(s), sock, po,
                           tr, timing, intr.flag());
   }
+  rig::disableRealtime();
   if (res.reason == rig::StopReason::Mismatch) throw InputError(o.scenario, "Ts", res.detail);
 
   const rig::RunTiming t = rig::summarise(timing, s.Ts);

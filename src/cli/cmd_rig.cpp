@@ -78,6 +78,7 @@ int rigRun(const Options& o) {
     rig::InterruptFlag intr;
     res = rig::runRigLoop(io, ctrl, in.r_h, in.r_v, lo, rows, timing, intr.flag());
   }
+  rig::disableRealtime();
   if (io.refused() == rig::StopReason::Mismatch)
     throw InputError(o.scenario, "Ts",
                      "the plant serves another scenario (its sample time or sample count differs)");

@@ -45,4 +45,11 @@ RealtimeStatus enableRealtime(int priority) {
   return s;
 }
 
+void disableRealtime() {
+  sched_param p{};
+  p.sched_priority = 0;
+  sched_setscheduler(0, SCHED_OTHER, &p);
+  munlockall();
+}
+
 }  // namespace tras::rig

@@ -20,5 +20,8 @@ struct RealtimeStatus {
 };
 /// Tries SCHED_FIFO at `priority` (0: skip) and mlockall(MCL_CURRENT | MCL_FUTURE).
 RealtimeStatus enableRealtime(int priority);
+/// Back to SCHED_OTHER and munlockall() after the loop (children, e.g. gnuplot for the report,
+/// must not inherit a real-time policy).
+void disableRealtime();
 
 }  // namespace tras::rig

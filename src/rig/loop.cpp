@@ -43,7 +43,8 @@ LoopResult runRigLoop(RigIo& io, GainController& ctrl, const std::vector<double>
   }
   const std::int64_t first_arrival = nowNs();
   const std::int64_t t0 = first_arrival - lead;  // the schedule: t0 + k Ts
-  std::int64_t last_valid = first_arrival, wake = first_arrival;
+  // Sample 0 counts as on time: its "wake-up" is the schedule's origin.
+  std::int64_t last_valid = first_arrival, wake = t0;
   std::uint32_t k = 0;
   bool have = true;
   for (;;) {

@@ -37,6 +37,8 @@ class NetworkLink {
     sim::Command c;
     c.u.setZero(), c.u_sat.setZero();
     if (stopped_) return c;
+    // Since the previous step returned: the plant's integration of the previous sample.
+    const std::int64_t integrated = last_return_ > 0 ? nowNs() - last_return_ : 0;
     const std::int64_t scheduled = t0_ + static_cast<std::int64_t>(k_) * period_;
     sleepUntil(scheduled);
     results::TimingRow row;
@@ -79,7 +81,7 @@ class NetworkLink {
       last_cmd_ = arrived;
       got = true;
     }
-    row.compute_ns = 0;
+    row.compute_ns = integrated;
     if (!got && !stopped_) {
       row.miss = true;
       ++res_.late;
@@ -95,6 +97,7 @@ class NetworkLink {
     c.u_sat = c.u;
     res_.final_command = hold_;
     if (k_ >= samples_) finished_ = true;
+    last_return_ = nowNs();
     return c;
   }
   sim::Estimates estimates() const { return {}; }
@@ -124,7 +127,7 @@ class NetworkLink {
   sockaddr_in rig_;
   const PlantOptions& o_;
   model::Limits limits_;
-  std::int64_t t0_, period_ = 0, guard_ = 0, timeout_ = 0, last_cmd_ = 0;
+  std::int64_t t0_, period_ = 0, guard_ = 0, timeout_ = 0, last_cmd_ = 0, last_return_ = 0;
   std::uint32_t samples_, k_ = 0;
   std::vector<results::TimingRow>& timing_;
   PlantResult& res_;

@@ -35,8 +35,9 @@ struct PlantResult {
 };
 
 /// Serves `s` on `sock` (already bound) with the scenario's sampled inputs and run options
-/// (engine::closedLoopInputs / closedLoopOptions: references, disturbances, noise, limits). `tr` receives the plant's closed-loop trace (truncated
-/// at the stop), `timing` one row per sample. `interrupted` (a signal handler's flag) stops it.
+/// (engine::closedLoopInputs / closedLoopOptions: references, disturbances, noise, limits). `tr`
+/// receives the plant's closed-loop trace (truncated at the stop), `timing` one row per sample.
+/// `interrupted` (a signal handler's flag) stops it.
 PlantResult servePlant(const config::Scenario& s, const sim::ClosedLoopInputs& in,
                        const sim::ClosedLoopOptions& run, UdpSocket& sock, const PlantOptions& o,
                        sim::ClosedLoopTrace& tr, std::vector<results::TimingRow>& timing,

@@ -14,3 +14,7 @@ target_include_directories(rig_test_loopback PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(rig_test_loopback tras)
 gtest_discover_tests(rig_test_loopback TEST_PREFIX "rig_test_loopback." DISCOVERY_TIMEOUT 60
                      PROPERTIES RUN_SERIAL TRUE LABELS realtime TIMEOUT 120)
+tras_add_test(rig_test_rig_cli test_rig_cli.cpp)
+target_link_libraries(rig_test_rig_cli PRIVATE tras_rig tras_export)
+add_dependencies(rig_test_rig_cli tras)
+target_compile_definitions(rig_test_rig_cli PRIVATE TRAS_BINARY="$<TARGET_FILE:tras>")
