@@ -4,7 +4,7 @@
 #   tras rig GAINS.json scenarios/rig_rehearsal.yaml
 format: tras-scenario/1
 name: rig-rehearsal
-description: the paper step (0.8 rad azimuth, 0.3 rad pitch), 3 s: the real-time rehearsal (tras plant + tras rig)
+description: "the paper step (0.8 rad azimuth, 0.3 rad pitch) for 3 s, the real-time rehearsal (tras plant + tras rig)"
 plant:
   model: models/inteco.yaml
   integrator: dp5         # the paper: Simulink ode5 at 10 ms

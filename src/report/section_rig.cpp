@@ -95,6 +95,7 @@ void histogram(Ctx& c, const Table& timing, double Ts) {
   p.series.push_back(s);
   p.commands.push_back("set boxwidth 0.8");
   p.commands.push_back("set yrange [0.5:*]");
+  p.commands.push_back("set xrange [-0.6:19.6]");
   f.panels.push_back(p);
   c.figure(f, "Histogram of the period error (bins as in the table above; log scale)");
 }
