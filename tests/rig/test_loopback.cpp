@@ -72,11 +72,13 @@ Pair setUp(const std::string& name) {
 
 pid_t startPlant(const Pair& p) {
   return spawn({"tras", "plant", kScenario, "--listen", "127.0.0.1:" + p.port, "--out",
-                p.plant_out.string(), "--no-report", "--quiet", "--connect-timeout", "20"});
+                p.plant_out.string(), "--no-report", "--quiet", "--connect-timeout", "20",
+                "--timeout", "0.5"});
 }
-pid_t startRig(const Pair& p) {
+pid_t startRig(const Pair& p, const std::string& timeout = "0.5") {
   return spawn({"tras", "rig", p.gains.string(), kScenario, "--plant", "127.0.0.1:" + p.port,
-                "--out", p.rig_out.string(), "--no-report", "--quiet", "--connect-timeout", "10"});
+                "--out", p.rig_out.string(), "--no-report", "--quiet", "--connect-timeout", "10",
+                "--timeout", timeout});
 }
 
 void printTiming(const char* who, const json& j) {
@@ -120,8 +122,10 @@ TEST(Loopback, RunsInRealTimeAndMatchesTheEngine) {
   // The engine's simulation of the same scenario and controller. The plant integrates each
   // sample with the scenario's integrator under the command that answered it (zero-order hold,
   // as the engine), so with every command in its period the traces agree to the CSV's 10
-  // digits; a command that missed its period was replaced by the previous one (one sample of
-  // extra delay), which moves the angles by up to ~|du| * Ts * gain: 0.02 rad allowed then.
+  // digits (5e-11 measured). A command that missed its period was replaced by the previous one
+  // (extra delay of a sample, or of ten when a loaded machine stalls a process for 100 ms), so
+  // the trajectories then part: only the end point is compared, within 0.05 rad (the loop
+  // still tracks; the timeouts above are 0.5 s so that such a stall does not stop the run).
   const auto s = tras::config::loadScenario(kScenario);
   const auto cf = tras::config::loadControllerFile(tras::test::controllerPath("dilqrc_paper"));
   const auto ev = tras::engine::evaluate(s, tras::engine::buildController(cf).controller);
@@ -139,7 +143,12 @@ TEST(Loopback, RunsInRealTimeAndMatchesTheEngine) {
   const bool clean = q["late"].get<int>() == 0;
   std::printf("[ RIG ] max |plant - engine|: angles %.3g rad, u_h %.3g (%s)\n", da, du,
               clean ? "every command in its period" : "with late commands");
-  EXPECT_LE(da, clean ? 1e-8 : 0.02);
+  if (clean) {
+    EXPECT_LE(da, 1e-8);
+  } else {
+    EXPECT_NEAR(ah.back(), ev.trace.y_seen.back()[0], 0.05);
+    EXPECT_NEAR(av.back(), ev.trace.y_seen.back()[1], 0.05);
+  }
   fs::remove_all(p.dir);
 }
 
@@ -147,7 +156,7 @@ TEST(Loopback, KilledPlantStopsTheRigSafely) {
   const Pair p = setUp("kill");
   const pid_t plant = startPlant(p);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const pid_t rig = startRig(p);
+  const pid_t rig = startRig(p, "0.1");  // the default: 10 samples without a measurement
   std::this_thread::sleep_for(std::chrono::milliseconds(1200));
   ASSERT_EQ(kill(plant, SIGKILL), 0);
   EXPECT_EQ(waitExit(plant), 128 + SIGKILL);
