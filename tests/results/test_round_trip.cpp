@@ -79,7 +79,8 @@ TEST(Manifest, ListsWrittenFilesAndNestedRunsNotReportsAndRoundTrips) {
   EXPECT_EQ(e.parts, (std::vector<std::string>{"assessment", "analysis"}));
   EXPECT_EQ(e.inputs.size(), 2u);
   for (RunKind k : {RunKind::SimulateOpenLoop, RunKind::SimulateClosedLoop, RunKind::Tune,
-                    RunKind::Analyze, RunKind::Identify, RunKind::Compare})
+                    RunKind::Analyze, RunKind::Identify, RunKind::Compare, RunKind::Rig,
+                    RunKind::Plant})
     EXPECT_EQ(parseKind(kindName(k)), k);
 }
 
