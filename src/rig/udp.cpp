@@ -61,19 +61,27 @@ bool UdpSocket::sendTo(const std::uint8_t* data, std::size_t n, const sockaddr_i
 
 std::size_t UdpSocket::recvUntil(std::uint8_t* data, std::size_t cap, std::int64_t deadline_ns,
                                  sockaddr_in& from) {
+  interrupted_ = false;
   for (;;) {
     socklen_t len = sizeof from;
     const ssize_t r =
         ::recvfrom(fd_, data, cap, MSG_TRUNC, reinterpret_cast<sockaddr*>(&from), &len);
-    if (r >= 0) return static_cast<std::size_t>(r) > cap ? cap + 1 : static_cast<std::size_t>(r);
-    if (errno != EAGAIN && errno != EWOULDBLOCK && errno != ECONNREFUSED && errno != EINTR)
+    if (r >= 0)
+      return r == 0 || static_cast<std::size_t>(r) > cap ? cap + 1 : static_cast<std::size_t>(r);
+    if (errno == EINTR) {
+      interrupted_ = true;
       return 0;
+    }
+    if (errno != EAGAIN && errno != EWOULDBLOCK && errno != ECONNREFUSED) return 0;
     const std::int64_t left = deadline_ns - nowNs();
     if (left <= 0) return 0;
     pollfd p{fd_, POLLIN, 0};
     timespec ts{static_cast<time_t>(left / 1000000000LL), static_cast<long>(left % 1000000000LL)};
     const int k = ::ppoll(&p, 1, &ts, nullptr);
-    if (k < 0 && errno == EINTR) return 0;
+    if (k < 0 && errno == EINTR) {
+      interrupted_ = true;
+      return 0;
+    }
     if (k == 0) return 0;
   }
 }

@@ -25,13 +25,16 @@ class UdpSocket {
   bool sendTo(const std::uint8_t* data, std::size_t n, const sockaddr_in& peer);
   /// Waits for one datagram until `deadline_ns` (CLOCK_MONOTONIC). Returns its size, 0 on
   /// timeout or interruption (EINTR), and sets `from`. Datagrams longer than `cap` are cut
-  /// (their size is then reported as cap + 1 so that decode refuses them).
+  /// (their size is then reported as cap + 1 so that decode refuses them; so is an empty one).
   std::size_t recvUntil(std::uint8_t* data, std::size_t cap, std::int64_t deadline_ns,
                         sockaddr_in& from);
   std::uint16_t port() const;
+  /// True when the last recvUntil returned early because a signal arrived (EINTR).
+  bool interrupted() const { return interrupted_; }
 
  private:
   int fd_ = -1;
+  bool interrupted_ = false;
 };
 
 }  // namespace tras::rig

@@ -34,7 +34,10 @@ bool UdpRigIo::start(double Ts, std::uint32_t samples, std::int64_t deadline_ns,
     sockaddr_in from{};
     const std::size_t n =
         sock_.recvUntil(buf_.data(), buf_.size(), std::min(next_hello, deadline_ns), from);
-    if (n == 0) continue;
+    if (n == 0) {
+      if (sock_.interrupted()) return false;  // Ctrl-C while waiting: the loop stops
+      continue;
+    }
     const Decoded d = decode(buf_.data(), n);
     if (d.error != DecodeError::None) continue;
     if (d.type == Type::Stop) {
