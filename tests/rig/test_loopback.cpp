@@ -189,4 +189,17 @@ TEST(Loopback, InterruptedRigExits130AndTellsThePlant) {
   fs::remove_all(p.dir);
 }
 
+TEST(Loopback, CtrlCWhileWaitingForThePlantExits130AtOnce) {
+  const Pair p = setUp("wait");  // no plant on this port
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t rig = startRig(p);
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  ASSERT_EQ(kill(rig, SIGINT), 0);
+  EXPECT_EQ(waitExit(rig), 130);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(s, 5.0);  // not the 10 s connect timeout
+  EXPECT_EQ(readJson(p.rig_out / "rig.json")["stop_reason"], "interrupted");
+  fs::remove_all(p.dir);
+}
+
 }  // namespace
