@@ -42,7 +42,12 @@ LoopResult runRigLoop(RigIo& io, GainController& ctrl, const std::vector<double>
     return stopped(StopReason::Timeout, 0);
   }
   const std::int64_t first_arrival = nowNs();
-  const std::int64_t t0 = first_arrival - lead;  // the schedule: t0 + k Ts
+  // The schedule t0 + k Ts, anchored on the plant's stamp of sample 0 when it is on this host's
+  // clock (0 <= arrival - stamp < Ts): a late first wake-up then does not shift every period.
+  // Else (another clock) on the arrival.
+  const std::int64_t age = first_arrival - s.stamp_ns;
+  const std::int64_t anchor = age >= 0 && age < period ? s.stamp_ns : first_arrival;
+  const std::int64_t t0 = anchor - lead;
   // Sample 0 counts as on time: its "wake-up" is the schedule's origin.
   std::int64_t last_valid = first_arrival, wake = t0;
   std::uint32_t k = 0;
