@@ -1,5 +1,6 @@
 #include "rig/loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rig/clock.hpp"
@@ -23,7 +24,8 @@ LoopResult runRigLoop(RigIo& io, GainController& ctrl, const std::vector<double>
   rows.clear(), timing.clear();
   rows.reserve(o.samples), timing.reserve(o.samples);
   const auto period = static_cast<std::int64_t>(std::llround(o.Ts * 1e9));
-  const auto timeout = static_cast<std::int64_t>(std::llround(o.timeout_s * 1e9));
+  const auto timeout_samples =
+      static_cast<std::uint32_t>(std::max(1.0, std::ceil(o.timeout_s / o.Ts - 1e-9)));
   const auto lead = static_cast<std::int64_t>(std::llround(o.lead_s * 1e9));
   auto stopped = [&](StopReason why, std::uint32_t next) {
     res.reason = why;
@@ -49,7 +51,8 @@ LoopResult runRigLoop(RigIo& io, GainController& ctrl, const std::vector<double>
   const std::int64_t anchor = age >= 0 && age < period ? s.stamp_ns : first_arrival;
   const std::int64_t t0 = anchor - lead;
   // Sample 0 counts as on time: its "wake-up" is the schedule's origin.
-  std::int64_t last_valid = first_arrival, wake = t0;
+  std::int64_t wake = t0;
+  std::uint32_t silent = 0;  // consecutive periods without a measurement
   std::uint32_t k = 0;
   bool have = true;
   for (;;) {
@@ -97,7 +100,7 @@ LoopResult runRigLoop(RigIo& io, GainController& ctrl, const std::vector<double>
       rows.push_back(row);
       res.final_command = u;
       ++res.samples_run;
-      last_valid = c0;
+      silent = 0;
       k = s.seq + 1;
       if (k >= o.samples) return stopped(StopReason::Finished, k);
     }
@@ -129,7 +132,9 @@ LoopResult runRigLoop(RigIo& io, GainController& ctrl, const std::vector<double>
         tr.k = k, tr.scheduled_ns = scheduled, tr.wake_ns = wake, tr.miss = true;
         timing.push_back(tr);
         ++res.lost;
-        if (nowNs() - last_valid >= timeout) {
+        // Timeout: this many of the loop's own periods in a row without a measurement (a stall
+        // of this process is not the plant's silence: it costs one miss, then it catches up).
+        if (++silent >= timeout_samples) {
           res.detail = "no measurement for " + std::to_string(o.timeout_s) + " s (sample " +
                        std::to_string(k) + ")";
           return stopped(StopReason::Timeout, k);

@@ -1,5 +1,6 @@
 #include "rig/plant.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rig/clock.hpp"
@@ -29,8 +30,8 @@ class NetworkLink {
     period_ = static_cast<std::int64_t>(std::llround(Ts * 1e9));
     const double guard = o.guard_s > 0 ? o.guard_s : Ts / 20;
     guard_ = static_cast<std::int64_t>(std::llround(guard * 1e9));
-    timeout_ = static_cast<std::int64_t>(std::llround(o.timeout_s * 1e9));
-    last_cmd_ = t0;
+    timeout_samples_ =
+        static_cast<std::uint32_t>(std::max(1.0, std::ceil(o.timeout_s / Ts - 1e-9)));
   }
 
   sim::Command step(const model::Output<double>& ym, double, double) {
@@ -78,14 +79,16 @@ class NetworkLink {
       const std::int64_t arrived = nowNs();
       row.latency_ns = arrived - m.h.stamp_ns;
       hold_ = d.command.u;
-      last_cmd_ = arrived;
+      silent_ = 0;
       got = true;
     }
     row.compute_ns = integrated;
     if (!got && !stopped_) {
       row.miss = true;
       ++res_.late;
-      if (nowNs() - last_cmd_ >= timeout_)
+      // Timeout: this many own periods in a row without a command (a stall of the plant itself
+      // costs one miss, not a timeout).
+      if (++silent_ >= timeout_samples_)
         stop(StopReason::Timeout, "no command for " + std::to_string(o_.timeout_s) + " s");
       else if (res_.late > o_.max_late)
         stop(StopReason::Lost, std::to_string(res_.late) + " commands missed their period");
@@ -127,7 +130,8 @@ class NetworkLink {
   sockaddr_in rig_;
   const PlantOptions& o_;
   model::Limits limits_;
-  std::int64_t t0_, period_ = 0, guard_ = 0, timeout_ = 0, last_cmd_ = 0, last_return_ = 0;
+  std::int64_t t0_, period_ = 0, guard_ = 0, last_return_ = 0;
+  std::uint32_t timeout_samples_ = 1, silent_ = 0;
   std::uint32_t samples_, k_ = 0;
   std::vector<results::TimingRow>& timing_;
   PlantResult& res_;
