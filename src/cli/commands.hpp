@@ -22,5 +22,7 @@ void addExciteCommand(CLI::App& app, std::function<int()>& run);
 void addExportCommand(CLI::App& app, std::function<int()>& run);
 void addVerifyCommand(CLI::App& app, std::function<int()>& run);
 void addReportCommand(CLI::App& app, std::function<int()>& run);
+void addRigCommand(CLI::App& app, std::function<int()>& run);
+void addPlantCommand(CLI::App& app, std::function<int()>& run);
 
 }  // namespace tras::cli

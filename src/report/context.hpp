@@ -62,5 +62,6 @@ void bestRunsSection(Ctx& c, const fs::path& bdir, int level);
 void compareSection(Ctx& c);
 void bodeSection(Ctx& c, const fs::path& adir, int level);
 void identificationSection(Ctx& c);
+void rigSection(Ctx& c);  ///< tras rig / tras plant runs (section_rig.cpp)
 
 }  // namespace tras::report
