@@ -25,6 +25,13 @@ find_package(Ceres REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)  # PkgConfig::MATIO (v5 and v7.3/HDF5)
 find_package(ZLIB REQUIRED)  # miCOMPRESSED elements of MAT v5 files (src/config/mat_v5.cpp)
+# MPI campaigns (src/cluster): on when an MPI is found; the build without it stays one process.
+find_package(MPI COMPONENTS C QUIET)
+option(TRAS_WITH_MPI "MPI campaigns (mpirun -n R tras tune ...; src/cluster)" ${MPI_C_FOUND})
+if(TRAS_WITH_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "TRAS_WITH_MPI=ON but no MPI found (Debian: libopenmpi-dev openmpi-bin)")
+endif()
+message(STATUS "MPI campaigns (TRAS_WITH_MPI): ${TRAS_WITH_MPI}")
 
 # Warnings for the project's own targets (not for dependencies).
 add_library(tras_warnings INTERFACE)

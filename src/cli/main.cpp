@@ -6,9 +6,14 @@
 
 #include "cli/commands.hpp"
 #include "cli/format.hpp"
+#include "cluster/session.hpp"
 #include "util/error.hpp"
 
 int main(int argc, char** argv) {
+  // Under mpirun/srun: rank 0 runs the command below and spreads its batches over the ranks;
+  // the other ranks only serve batches (cluster/session.hpp).
+  tras::cluster::Session cluster(argc, argv);
+  if (cluster.worker()) return cluster.serve();
   CLI::App app{
       "tras - tuning workbench for the INTECO Two Rotor Aero-dynamical System (TRAS).\n"
       "tune (PSO/NLopt campaigns, the default one reproduces the paper), compare tuners,\n"

@@ -107,6 +107,7 @@ tuners::Box searchBox(const config::CampaignFile& c, const std::vector<std::size
 
 CampaignContext prepareContext(const config::CampaignFile& c) {
   CampaignContext ctx;
+  ctx.source = c.file;
   ctx.objective = c.objective;
   ctx.requirements = requirementSet(c.requirements);
   ctx.uncertainty = c.uncertainty;

@@ -58,6 +58,7 @@ struct CampaignContext {
   std::shared_ptr<const std::vector<config::Scenario>> sampled;  ///< owns the sampled scenarios
   RequirementSet requirements;
   std::optional<config::AnyModel> ccpidc_model;  ///< the loop check's plant for a CCPIDC
+  std::string source;  ///< the campaign file prepared (a cluster's workers prepare it again)
 };
 /// Prepares the campaign's scenarios; a scenario whose sample time differs from the base
 /// controller's is an InputError (checkSampleTime).
