@@ -14,9 +14,11 @@
 
 #include "cli/commands.hpp"
 #include "cli/format.hpp"
+#include "cluster/session.hpp"
 #include "engine/assessment.hpp"
 #include "engine/campaign.hpp"
 #include "util/error.hpp"
+#include "util/time.hpp"
 
 namespace tras::cli {
 namespace {
@@ -207,7 +209,26 @@ std::string resumeCommand(const Options& o, const std::string& run_dir) {
   return cmd;
 }
 
+int tuneRun(const Options& o, std::string& run_dir_out);
+
+/// tuneRun; a rank of an MPI job lost under a batch stops the run like Ctrl-C: the journal
+/// holds every complete batch, the resume command is printed.
 int tune(const Options& o) {
+  std::string run_dir;
+  try {
+    return tuneRun(o, run_dir);
+  } catch (const cluster::RankLost& e) {
+    std::fprintf(stderr, "\nerror: %s\n", e.what());
+    if (!run_dir.empty())
+      std::fprintf(stderr,
+                   "the journal holds every complete batch; resume with (under mpirun with any "
+                   "number of ranks, or without): %s\n",
+                   resumeCommand(o, run_dir).c_str());
+    return 130;
+  }
+}
+
+int tuneRun(const Options& o, std::string& run_dir_out) {
   requirePlainName(o.run_id, "--run", /*allow_empty=*/true);
   const config::CampaignFile c = engine::loadCampaign(o.campaign);
   const bool show = !o.quiet && isatty(STDERR_FILENO);
@@ -215,7 +236,9 @@ int tune(const Options& o) {
 
   engine::RunOptions ro;
   ro.results_root = o.out;
-  ro.run_id = o.run_id;
+  // The id known here (runCampaign would take the same timestamp): a lost MPI rank prints it.
+  ro.run_id = o.run_id.empty() && !o.resume ? util::timestamp() : o.run_id;
+  run_dir_out = (fs::path(o.out) / c.name / ro.run_id).string();
   ro.resume = o.resume;
   ro.threads = o.threads;
   ro.after_batch = [&prog](const engine::BatchReport& r) { return prog.onBatch(r); };

@@ -63,6 +63,9 @@ int main(int argc, char** argv) {
   } catch (const tras::WriteError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 3;
+  } catch (const tras::cluster::RankLost& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 130;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return 1;
