@@ -235,10 +235,15 @@ Session::~Session() {
 
 int Session::serve() {
   Contexts contexts;
-  for (;;) {
+  // Test hook (tests/cluster): the last rank kills itself (SIGKILL, as `kill -9`) when the
+  // batch after the first N arrives.
+  const char* hook = std::getenv("TRAS_MPI_TEST_KILL_AFTER");
+  const long kill_after = hook && rank_ == size_ - 1 ? std::atol(hook) : -1;
+  for (long served = 0;; ++served) {
     const std::vector<char> buf = receive(0, kTagJob, false);
     Reader rd(buf.data(), buf.size());
     if (rd.pod<std::uint8_t>() == kStop) return 0;
+    if (served == kill_after) std::raise(SIGKILL);
     Writer reply;
     try {
       reply = serveJob(rd, contexts);
