@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdint>
 #include <cstdlib>
+#include <exception>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -124,12 +125,18 @@ class Dispatcher {
     }
     std::vector<engine::BatchSlice> slices(R);
     const auto [b0, e0] = engine::slicePart(total, R, 0);
-    slices[0] = engine::evaluateSlice(cands, ctx, phase, threads, b0, e0);
+    std::exception_ptr own_error;  // rethrown once the workers' replies are in
+    try {
+      slices[0] = engine::evaluateSlice(cands, ctx, phase, threads, b0, e0);
+    } catch (...) {
+      own_error = std::current_exception();
+    }
     // Every reply first (a worker's error does not leave another's reply unread), then read.
     std::vector<std::vector<char>> in(R);
     for (std::size_t r = 1; r < R; ++r)
       if (!out[r].empty()) in[r] = receive(static_cast<int>(r), kTagResult, true);
     check(MPI_Waitall(static_cast<int>(sent.size()), sent.data(), MPI_STATUSES_IGNORE), "waitall");
+    if (own_error) std::rethrow_exception(own_error);
     for (std::size_t r = 1; r < R; ++r) {
       const auto [b, e] = engine::slicePart(total, R, r);
       slices[r].begin = b, slices[r].end = e;

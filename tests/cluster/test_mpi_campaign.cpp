@@ -94,7 +94,8 @@ TEST(MpiCampaign, TwoAndThreeRanksWriteTheBytesOfOneProcess) {
   const std::string common = "tune " + c.filename().string() + " --quiet --no-report ";
   ASSERT_EQ(run("", common + "--out one --run r --threads 2", log), 0) << slurp(log);
   for (int r : {2, 3}) {
-    const std::string out = "r" + std::to_string(r);
+    std::string out = "r";  // (GCC 12 warns on "r" + to_string: a false -Wrestrict)
+    out += std::to_string(r);
     ASSERT_EQ(run(mpirun(r), common + "--out " + out + " --run r --threads 1", log), 0)
         << slurp(log);
     for (const char* f : kRunFiles)
