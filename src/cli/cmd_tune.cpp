@@ -1,6 +1,6 @@
 // `tras tune CAMPAIGN`: runs a tuning campaign (engine::runCampaign) into
 // <out>/<campaign>/<run>/, with a one-line progress display on a terminal, a summary table per
-// phase, resume of an interrupted run and a clean stop on Ctrl-C (exit 130).
+// phase, resume of an interrupted run and a clean stop on Ctrl-C or a lost MPI rank (exit 130).
 #include <unistd.h>
 
 #include <algorithm>
@@ -334,6 +334,9 @@ void addTuneCommand(CLI::App& app, std::function<int()>& run) {
       "tuner, a partial batch is dropped, and the run continues. The result equals that of an\n"
       "uninterrupted run. Ctrl-C stops after the current batch, leaving a consistent journal,\n"
       "prints the resume command and exits 130.\n"
+      "MPI: mpirun -n R tras tune ... spreads every batch over R ranks (each on its --threads);\n"
+      "rank 0 writes every file, the results are identical to one process, a lost rank stops\n"
+      "the run with the resume command printed (exit 130; docs/mpi.md).\n"
       "Exit codes: 0 done, 2 bad input (campaign file, unknown tuner, run exists, journal\n"
       "mismatch, run in use by another tras process: the run folder is locked while a tune or\n"
       "resume writes it), 3 an output could not be written (disk full), 1 internal error,\n"
