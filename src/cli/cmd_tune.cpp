@@ -1,6 +1,6 @@
 // `tras tune CAMPAIGN`: runs a tuning campaign (engine::runCampaign) into
 // <out>/<campaign>/<run>/, with a one-line progress display on a terminal, a summary table per
-// phase, resume of an interrupted run and a clean stop on Ctrl-C (exit 130).
+// phase, resume of an interrupted run and a clean stop on Ctrl-C or a lost MPI rank (exit 130).
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,9 +14,11 @@
 
 #include "cli/commands.hpp"
 #include "cli/format.hpp"
+#include "cluster/session.hpp"
 #include "engine/assessment.hpp"
 #include "engine/campaign.hpp"
 #include "util/error.hpp"
+#include "util/time.hpp"
 
 namespace tras::cli {
 namespace {
@@ -207,7 +209,26 @@ std::string resumeCommand(const Options& o, const std::string& run_dir) {
   return cmd;
 }
 
+int tuneRun(const Options& o, std::string& run_dir_out);
+
+/// tuneRun; a rank of an MPI job lost under a batch stops the run like Ctrl-C: the journal
+/// holds every complete batch, the resume command is printed.
 int tune(const Options& o) {
+  std::string run_dir;
+  try {
+    return tuneRun(o, run_dir);
+  } catch (const cluster::RankLost& e) {
+    std::fprintf(stderr, "\nerror: %s\n", e.what());
+    if (!run_dir.empty())
+      std::fprintf(stderr,
+                   "the journal holds every complete batch; resume with (under mpirun with any "
+                   "number of ranks, or without): %s\n",
+                   resumeCommand(o, run_dir).c_str());
+    return 130;
+  }
+}
+
+int tuneRun(const Options& o, std::string& run_dir_out) {
   requirePlainName(o.run_id, "--run", /*allow_empty=*/true);
   const config::CampaignFile c = engine::loadCampaign(o.campaign);
   const bool show = !o.quiet && isatty(STDERR_FILENO);
@@ -215,7 +236,9 @@ int tune(const Options& o) {
 
   engine::RunOptions ro;
   ro.results_root = o.out;
-  ro.run_id = o.run_id;
+  // The id known here (runCampaign would take the same timestamp): a lost MPI rank prints it.
+  ro.run_id = o.run_id.empty() && !o.resume ? util::timestamp() : o.run_id;
+  run_dir_out = (fs::path(o.out) / c.name / ro.run_id).string();
   ro.resume = o.resume;
   ro.threads = o.threads;
   ro.after_batch = [&prog](const engine::BatchReport& r) { return prog.onBatch(r); };
@@ -311,6 +334,9 @@ void addTuneCommand(CLI::App& app, std::function<int()>& run) {
       "tuner, a partial batch is dropped, and the run continues. The result equals that of an\n"
       "uninterrupted run. Ctrl-C stops after the current batch, leaving a consistent journal,\n"
       "prints the resume command and exits 130.\n"
+      "MPI: mpirun -n R tras tune ... spreads every batch over R ranks (each on its --threads);\n"
+      "rank 0 writes every file, the results are identical to one process, a lost rank stops\n"
+      "the run with the resume command printed (exit 130; docs/mpi.md).\n"
       "Exit codes: 0 done, 2 bad input (campaign file, unknown tuner, run exists, journal\n"
       "mismatch, run in use by another tras process: the run folder is locked while a tune or\n"
       "resume writes it), 3 an output could not be written (disk full), 1 internal error,\n"
