@@ -9,6 +9,8 @@
 #include "tuners/detail.hpp"
 #include "tuners/hybrid.hpp"
 #include "tuners/nlopt_tuner.hpp"
+#include "tuners/pagmo_multi.hpp"
+#include "tuners/pagmo_tuner.hpp"
 #include "tuners/pso.hpp"
 #include "tuners/sampling.hpp"
 
@@ -251,6 +253,7 @@ void Tuner::tell(const std::vector<double>& costs, const std::vector<double>& vi
 std::vector<std::string> tunerNames() {
   std::vector<std::string> names = {"pso", "hybrid", "hybrid:<local>", "random", "lhs"};
   for (const auto& a : NloptTuner::algorithms()) names.push_back(a);
+  for (const auto& a : PagmoTuner::algorithms()) names.push_back(a);
   return names;
 }
 
@@ -263,6 +266,14 @@ std::unique_ptr<Tuner> makeTuner(const std::string& name, const Box& box,
   if (n == "hybrid") return std::make_unique<HybridTuner>(box, settings);
   if (n.rfind("hybrid:", 0) == 0)
     return std::make_unique<HybridTuner>(box, settings, name.substr(7));
+  if (PagmoTuner::isAlgorithm(n)) return std::make_unique<PagmoTuner>(name, box, settings);
+  if (PagmoMultiTuner::isAlgorithm(n))
+    throw std::invalid_argument("tuner '" + name +
+                                "' is multi-objective: give the campaign `objectives:` (2-3 "
+                                "metrics); single-objective tuners: " +
+                                detail::join(tunerNames()));
+  if (n.rfind("pagmo:", 0) == 0)
+    return std::make_unique<PagmoTuner>(name, box, settings);  // throws: unknown pagmo algorithm
   if (NloptTuner::isAlgorithm(n)) return std::make_unique<NloptTuner>(name, box, settings);
   if (n.rfind("nlopt:", 0) == 0 || n.rfind("nlopt_", 0) == 0 || n.rfind("gn_", 0) == 0 ||
       n.rfind("ln_", 0) == 0 || n.rfind("g_", 0) == 0 || n.rfind("gd_", 0) == 0 ||

@@ -136,7 +136,8 @@ class Tuner {
 /// Names makeTuner accepts: "pso", "hybrid" (PSO + BOBYQA; "hybrid:<local>" for another local
 /// NLopt algorithm), "random", "lhs", and the NLopt algorithms of nlopt_tuner.hpp, by friendly
 /// name ("direct-l", "neldermead", ...) or NLopt name ("GN_DIRECT_L", "NLOPT_LN_SBPLX"),
-/// optionally prefixed "nlopt:". Case-insensitive.
+/// optionally prefixed "nlopt:", and pagmo2's "pagmo:cmaes", "pagmo:de", ... (pagmo_tuner.hpp).
+/// Case-insensitive. The multi-objective ones are tuners/pagmo_multi.hpp's.
 std::unique_ptr<Tuner> makeTuner(const std::string& name, const Box& box, const Settings& settings);
 std::vector<std::string> tunerNames();
 

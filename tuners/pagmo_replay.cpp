@@ -1,0 +1,272 @@
+#include "tuners/pagmo_replay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/algorithms/de.hpp>
+#include <pagmo/algorithms/de1220.hpp>
+#include <pagmo/algorithms/moead.hpp>
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/algorithms/pso_gen.hpp>
+#include <pagmo/algorithms/sade.hpp>
+#include <pagmo/algorithms/sga.hpp>
+#include <pagmo/algorithms/xnes.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <stdexcept>
+
+#include "tuners/detail.hpp"
+
+namespace tras::tuners::detail {
+
+namespace {
+
+/// Thrown by the capturing problem when a batch is complete (never leaves this file).
+struct BatchComplete {};
+
+/// What one replay reads and records; shared by every copy pagmo makes of the problem.
+struct Capture {
+  const std::vector<Point>* xs = nullptr;
+  const std::vector<std::vector<double>>* fs = nullptr;
+  std::size_t calls = 0;  // fitness evaluations so far in this replay
+  std::size_t want = 0;   // points to record beyond the known ones (0: validation run)
+  std::vector<Point> recorded;
+  std::string algorithm;
+};
+
+/// The pagmo problem: the box and the replayed/recorded fitness.
+struct CaptureProblem {
+  std::shared_ptr<Capture> c;
+  std::vector<double> lo, hi;
+  std::size_t nobj = 1;
+
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    Capture& s = *c;
+    const std::size_t k = s.calls++;
+    if (s.xs && k < s.xs->size()) {
+      if ((*s.xs)[k] != x)
+        throw std::logic_error("pagmo:" + s.algorithm + ": replayed point " + std::to_string(k) +
+                               " differs from the one handed out (not batch-deterministic)");
+      return (*s.fs)[k];
+    }
+    if (s.want > 0) {
+      s.recorded.push_back(x);
+      if (s.recorded.size() == s.want) throw BatchComplete{};
+    }
+    return pagmo::vector_double(nobj, 0.0);  // a placeholder no handed-out point depends on
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return {lo, hi}; }
+  pagmo::vector_double::size_type get_nobj() const { return nobj; }
+  std::string get_name() const { return "tras capture"; }
+};
+
+unsigned fold(std::uint64_t s) {
+  return static_cast<unsigned>(s ^ (s >> 32));
+}
+
+/// Options per algorithm: name → default (validated by OptionReader, ranges where pagmo has
+/// them; pagmo checks the rest and its message is passed on).
+struct OptionSpec {
+  const char* key;
+  double fallback, lo, hi;
+};
+const std::map<std::string, std::vector<OptionSpec>>& optionSpecs() {
+  constexpr double inf = 1e300;
+  static const std::map<std::string, std::vector<OptionSpec>> specs = {
+      {"cmaes",
+       {{"sigma0", 0.5, 1e-12, 1},
+        {"cc", -1, -1, 1},
+        {"cs", -1, -1, 1},
+        {"c1", -1, -1, 1},
+        {"cmu", -1, -1, 1},
+        {"ftol", 1e-6, 0, inf},
+        {"xtol", 1e-6, 0, inf}}},
+      {"xnes",
+       {{"sigma0", -1, -1, 1},
+        {"eta_mu", -1, -1, 1},
+        {"eta_sigma", -1, -1, 1},
+        {"eta_b", -1, -1, 1},
+        {"ftol", 1e-6, 0, inf},
+        {"xtol", 1e-6, 0, inf}}},
+      {"de",
+       {{"F", 0.8, 0, 1},
+        {"CR", 0.9, 0, 1},
+        {"variant", 2, 1, 10},
+        {"ftol", 1e-6, 0, inf},
+        {"xtol", 1e-6, 0, inf}}},
+      {"sade",
+       {{"variant", 2, 1, 18},
+        {"variant_adptv", 1, 1, 2},
+        {"ftol", 1e-6, 0, inf},
+        {"xtol", 1e-6, 0, inf}}},
+      {"de1220", {{"variant_adptv", 1, 1, 2}, {"ftol", 1e-6, 0, inf}, {"xtol", 1e-6, 0, inf}}},
+      {"pso_gen",
+       {{"omega", 0.7298, 0, 1},
+        {"eta1", 2.05, 0, 4},
+        {"eta2", 2.05, 0, 4},
+        {"max_vel", 0.5, 0, 1},
+        {"variant", 5, 1, 6},
+        {"neighb_type", 2, 1, 4},
+        {"neighb_param", 4, 1, 1e6}}},
+      {"sga",
+       {{"cr", 0.9, 0, 1},
+        {"eta_c", 1, 1, 100},
+        {"m", 0.02, 0, 1},
+        {"param_m", 1, 0, 100},
+        {"param_s", 2, 1, 1e6}}},
+      {"nsga2",
+       {{"cr", 0.95, 0, 1}, {"eta_c", 10, 1, 100}, {"m", 0.01, 0, 1}, {"eta_m", 50, 1, 100}}},
+      {"moead",
+       {{"neighbours", 20, 2, 1e6},
+        {"CR", 1, 0, 1},
+        {"F", 0.5, 0, 1},
+        {"eta_m", 20, 0, 100},
+        {"realb", 0.9, 0, 1},
+        {"limit", 2, 1, 1e6},
+        {"preserve_diversity", 1, 0, 1}}},
+  };
+  return specs;
+}
+
+bool whole(const OptionSpec& s) {
+  const std::string k = s.key;
+  return k == "variant" || k == "variant_adptv" || k == "neighb_type" || k == "neighb_param" ||
+         k == "param_s" || k == "neighbours" || k == "limit" || k == "preserve_diversity";
+}
+
+}  // namespace
+
+const std::vector<std::string>& pagmoSingleAlgorithms() {
+  // Not here: pagmo's gwo, pso, bee_colony, sea, ... read fitness values of a generation while
+  // breeding it (the replay check refuses them).
+  static const std::vector<std::string> v = {"cmaes",  "xnes",    "de", "sade",
+                                             "de1220", "pso_gen", "sga"};
+  return v;
+}
+
+const std::vector<std::string>& pagmoMultiAlgorithms() {
+  static const std::vector<std::string> v = {"nsga2", "moead"};
+  return v;
+}
+
+double pagmoFitness(double cost, double violation, double penalty) {
+  if (!std::isfinite(cost) || !(violation < std::numeric_limits<double>::infinity()))
+    return 2 * penalty;
+  if (violation > 0) return penalty * (1 + violation / (1 + violation));
+  return cost;
+}
+
+struct PagmoReplay::Impl {
+  std::string algorithm;
+  std::vector<double> lo, hi;
+  std::size_t nobj = 1, pop = 0, batch = 0;
+  unsigned gen = 1, pop_seed = 0, algo_seed = 0;
+  std::map<std::string, double> o;
+
+  pagmo::population evolve(pagmo::population p, unsigned g) const {
+    const auto u = [this](const char* k) { return static_cast<unsigned>(o.at(k)); };
+    const std::string& a = algorithm;
+    if (a == "cmaes")
+      return pagmo::cmaes(g, o.at("cc"), o.at("cs"), o.at("c1"), o.at("cmu"), o.at("sigma0"),
+                          o.at("ftol"), o.at("xtol"), false, true, algo_seed)
+          .evolve(p);
+    if (a == "xnes")
+      return pagmo::xnes(g, o.at("eta_mu"), o.at("eta_sigma"), o.at("eta_b"), o.at("sigma0"),
+                         o.at("ftol"), o.at("xtol"), false, true, algo_seed)
+          .evolve(p);
+    if (a == "de")
+      return pagmo::de(g, o.at("F"), o.at("CR"), u("variant"), o.at("ftol"), o.at("xtol"),
+                       algo_seed)
+          .evolve(p);
+    if (a == "sade")
+      return pagmo::sade(g, u("variant"), u("variant_adptv"), o.at("ftol"), o.at("xtol"), false,
+                         algo_seed)
+          .evolve(p);
+    if (a == "de1220")
+      return pagmo::de1220(g, pagmo::de1220_statics<void>::allowed_variants, u("variant_adptv"),
+                           o.at("ftol"), o.at("xtol"), false, algo_seed)
+          .evolve(p);
+    if (a == "pso_gen")
+      return pagmo::pso_gen(g, o.at("omega"), o.at("eta1"), o.at("eta2"), o.at("max_vel"),
+                            u("variant"), u("neighb_type"), u("neighb_param"), false, algo_seed)
+          .evolve(p);
+    if (a == "sga")
+      return pagmo::sga(g, o.at("cr"), o.at("eta_c"), o.at("m"), o.at("param_m"), u("param_s"),
+                        "exponential", "polynomial", "tournament", algo_seed)
+          .evolve(p);
+    if (a == "nsga2")
+      return pagmo::nsga2(g, o.at("cr"), o.at("eta_c"), o.at("m"), o.at("eta_m"), algo_seed)
+          .evolve(p);
+    return pagmo::moead(g, nobj == 2 ? "grid" : "low discrepancy", "tchebycheff", u("neighbours"),
+                        o.at("CR"), o.at("F"), o.at("eta_m"), o.at("realb"), u("limit"),
+                        o.at("preserve_diversity") != 0, algo_seed)
+        .evolve(p);
+  }
+
+  /// One run from scratch: replays (xs, fs), records up to `want` new points.
+  std::vector<Point> run(const std::vector<Point>* xs, const std::vector<std::vector<double>>* fs,
+                         std::size_t want, unsigned generations) const {
+    auto cap = std::make_shared<Capture>();
+    cap->xs = xs, cap->fs = fs, cap->want = want, cap->algorithm = algorithm;
+    const pagmo::problem prob(CaptureProblem{cap, lo, hi, nobj});
+    try {
+      pagmo::population p(prob, pop, pop_seed);
+      (void)evolve(std::move(p), generations);
+    } catch (const BatchComplete&) {
+    }
+    return std::move(cap->recorded);
+  }
+};
+
+PagmoReplay::PagmoReplay(const std::string& algorithm, const Box& box, std::size_t objectives,
+                         const Settings& settings)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.algorithm = algorithm;
+  m.lo = box.lower(), m.hi = box.upper();
+  m.nobj = objectives;
+  const bool multi = algorithm == "nsga2" || algorithm == "moead";
+  const auto spec = optionSpecs().find(algorithm);
+  if (spec == optionSpecs().end())
+    throw std::invalid_argument("unknown pagmo algorithm '" + algorithm + "'");
+  const std::string who = "pagmo:" + algorithm;
+  if (multi != (objectives > 1))
+    throw std::invalid_argument(
+        who + (multi ? " is multi-objective (needs 2-3 objectives)" : " is single-objective"));
+  OptionReader r(who, settings.options);
+  m.pop = r.count("population", multi ? 40 : 20, 4, 100000);
+  penalty_ = r.get("penalty", 1e30, 1, 1e300);
+  for (const OptionSpec& s : spec->second)
+    m.o[s.key] = whole(s) ? static_cast<double>(r.count(s.key, static_cast<std::size_t>(s.fallback),
+                                                        static_cast<std::size_t>(s.lo),
+                                                        static_cast<std::size_t>(s.hi)))
+                          : r.get(s.key, s.fallback, s.lo, s.hi);
+  r.finish();
+  population_ = m.pop;
+  m.batch = algorithm == "moead" ? 1 : m.pop;
+  const std::size_t per_gen = m.pop;  // evaluations per generation (MOEA/D too)
+  const std::size_t rest = settings.budget > m.pop ? settings.budget - m.pop : 0;
+  m.gen = static_cast<unsigned>(std::max<std::size_t>(1, (rest + per_gen - 1) / per_gen));
+  m.pop_seed = fold(settings.seed);
+  m.algo_seed = fold(settings.seed * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL);
+  // Validation: one generation on placeholder values lets pagmo refuse bad settings now.
+  try {
+    (void)m.run(nullptr, nullptr, 0, 1);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(who + ": " + e.what());
+  }
+}
+
+PagmoReplay::~PagmoReplay() = default;
+
+std::vector<Point> PagmoReplay::next(const std::vector<Point>& xs,
+                                     const std::vector<std::vector<double>>& fs) const {
+  const Impl& m = *impl_;
+  const std::size_t n = xs.size();
+  const std::size_t want = n < m.pop ? m.pop - n : m.batch - (n - m.pop) % m.batch;
+  return m.run(&xs, &fs, want, m.gen);
+}
+
+}  // namespace tras::tuners::detail
