@@ -172,6 +172,9 @@ void printSummary(const config::CampaignFile& c, const engine::CampaignResult& r
     if (p.values.empty()) std::printf("      (no best found)\n");
     for (std::size_t k = 0; k < p.values.size() && k < p.names.size(); ++k)
       std::printf("      %-32s = %.10g\n", p.names[k].c_str(), p.values[k]);
+    if (p.front_size > 0)
+      std::printf("      Pareto front: %zu points (front.json, front.csv); best = the picked one\n",
+                  p.front_size);
     if (p.constrained)
       std::printf("      requirements: %s (violation %.6g; %zu of %zu evaluations feasible)\n",
                   p.feasible ? "met" : "NOT MET", p.violation, p.feasible_evaluations,

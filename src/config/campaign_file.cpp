@@ -1,6 +1,7 @@
 #include "config/campaign_file.hpp"
 #include "config/uncertainty_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -368,6 +369,61 @@ Uncertainty uncertainty(const Node& n, const std::string& file,
   return u;
 }
 
+/// objectives: and pick: (after mode and uncertainty are known).
+void frontObjectives(const Node& root, CampaignFile& c) {
+  using M = FrontObjective::Metric;
+  static const std::vector<std::pair<std::string, M>> metrics = {
+      {"st_ov", M::StOv}, {"st", M::St}, {"ov", M::Ov},
+      {"iae", M::Iae},    {"tv", M::Tv}, {"iac", M::Iac}};
+  const Node o = root["objectives"];
+  if (!o.isSequence() || o.size() < 2 || o.size() > 3)
+    o.fail("expected a list of 2 or 3 objectives (st_ov, st, ov, iae, tv, iac)");
+  if (c.mode != CampaignMode::Joint)
+    (root.has("mode") ? root["mode"] : o)
+        .fail("expected mode: joint with objectives: (one front over all parameters)");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < o.size(); ++i) {
+    FrontObjective f;
+    f.name = o.at(i).string();
+    std::string metric = f.name;
+    if (const auto colon = f.name.find(':'); colon != std::string::npos) {
+      metric = f.name.substr(0, colon);
+      const std::string models = f.name.substr(colon + 1);
+      if (models != "mean" && models != "worst")
+        o.at(i).fail("expected <metric>:mean or <metric>:worst, got '" + f.name + "'");
+      if (c.uncertainty.models == 0)
+        o.at(i).fail("expected uncertainty: (sampled models) for '" + f.name + "'");
+      f.models = models == "mean" ? FrontObjective::Models::Mean : FrontObjective::Models::Worst;
+    }
+    const auto it = std::find_if(metrics.begin(), metrics.end(),
+                                 [&](const auto& m) { return m.first == metric; });
+    if (it == metrics.end())
+      o.at(i).fail(
+          "expected one of st_ov, st, ov, iae, tv, iac (optionally :mean or :worst), "
+          "got '" +
+          f.name + "'");
+    f.metric = it->second;
+    if (!seen.insert(f.name).second) o.at(i).fail("duplicate objective '" + f.name + "'");
+    c.objectives.push_back(std::move(f));
+  }
+  if (!root.has("pick")) return;
+  const Node p = root["pick"];
+  if (p.isScalar()) {
+    (void)p.choice({"knee"});
+    return;
+  }
+  p.allowOnly({"weights"});
+  c.pick.weights = p["weights"].numbers();
+  double sum = 0;
+  for (double w : c.pick.weights) {
+    if (w < 0) p["weights"].fail("expected non-negative weights");
+    sum += w;
+  }
+  if (c.pick.weights.size() != c.objectives.size() || !(sum > 0))
+    p["weights"].fail("expected " + std::to_string(c.objectives.size()) +
+                      " non-negative weights (one per objective), not all zero");
+}
+
 }  // namespace
 
 CampaignFile loadCampaignFile(const std::string& file) {
@@ -375,7 +431,7 @@ CampaignFile loadCampaignFile(const std::string& file) {
   root.expectFormat("tras-campaign/1");
   root.allowOnly({"format", "name", "description", "scenarios", "controller", "mode", "search",
                   "objective", "tuner", "budget", "seed", "threads", "requirements", "uncertainty",
-                  "assess"});
+                  "assess", "objectives", "pick"});
   if (root["format"].string() != "tras-campaign/1") root["format"].fail("expected tras-campaign/1");
   CampaignFile c;
   c.file = file;
@@ -541,6 +597,9 @@ CampaignFile loadCampaignFile(const std::string& file) {
   if (root.has("uncertainty"))
     c.uncertainty = uncertainty(root["uncertainty"], file, c.scenarios, c.seed);
   if (root.has("assess")) c.assess = assessment(root["assess"], file);
+  if (root.has("objectives")) frontObjectives(root, c);
+  if (root.has("pick") && !root.has("objectives"))
+    root["pick"].fail("expected objectives: as well (pick chooses a point of the Pareto front)");
   return c;
 }
 

@@ -26,6 +26,14 @@
 //     covariance; exclusive with normal:),
 //     nominal_campaign: a campaign file tuned on the nominal models for the comparison};
 //     name delay_samples samples the transport delay (whole samples, uniform over the range)
+//   objectives (optional, multi-objective: a Pareto front; mode joint; tuner nsga2 | moead):
+//     2-3 of st_ov (Eq. 23 ST + OV with the objective's unsettled_penalty), st, ov, iae, tv,
+//     iac: each summed over both planes, aggregated over the scenarios as `aggregate`, failed
+//     runs at the failure cost; robust campaigns: over the models as uncertainty.aggregate, or
+//     `name:mean` / `name:worst` (e.g. [st_ov:mean, st_ov:worst]: nominal-ish vs worst case)
+//   pick (optional, with objectives): knee (default: nearest the utopia point in objectives
+//     normalised over the front) | {weights: [w per objective]} (min Σ w·normalised); the
+//     picked point becomes the best
 //   budget (evaluations; per plane in decoupled mode), seed, threads (0 = all cores)
 //   assess (optional): after tuning, the tuned controller (`label`) and baselines are run
 //     on `scenarios` [{file, paper}] (paper: the experiment key in the paper tables file);
@@ -130,7 +138,7 @@ struct UncertainParameter {
 struct NormalParameters {
   std::string file;  ///< the uncertainty file they came from (`uncertainty.file`; "" = inline)
   std::vector<std::string> names;  ///< model keys, or rotor speed maps (file only)
-  std::vector<double> mean;  ///< empty: each scenario model's nominal values
+  std::vector<double> mean;        ///< empty: each scenario model's nominal values
   std::vector<std::vector<double>> covariance;
 };
 struct Uncertainty {
@@ -141,6 +149,17 @@ struct Uncertainty {
   std::vector<UncertainParameter> parameters;
   NormalParameters normal;
   std::string nominal_campaign;  ///< resolved path ("" = none)
+};
+
+/// One objective of a multi-objective campaign (see the file comment).
+struct FrontObjective {
+  enum class Metric { StOv, St, Ov, Iae, Tv, Iac } metric = Metric::StOv;
+  enum class Models { Campaign, Mean, Worst } models = Models::Campaign;  ///< robust only
+  std::string name;  ///< as written, e.g. "st_ov", "iac:worst"
+};
+/// How the best is picked from the front: weights empty = the knee.
+struct FrontPick {
+  std::vector<double> weights;
 };
 
 struct TunerChoice {
@@ -187,6 +206,8 @@ struct CampaignFile {
   Requirements requirements;
   Uncertainty uncertainty;
   Assessment assess;
+  std::vector<FrontObjective> objectives;  ///< empty: single-objective (the cost)
+  FrontPick pick;
 };
 
 /// Reads and validates a campaign file (scenarios and base controller included); defects are

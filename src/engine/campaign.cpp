@@ -13,9 +13,11 @@
 #include "engine/problem.hpp"
 #include "engine/robust_spread.hpp"
 #include "engine/run_record.hpp"
+#include "results/front.hpp"
 #include "results/journal.hpp"
 #include "results/names.hpp"
 #include "results/tuning_files.hpp"
+#include "tuners/pagmo_multi.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/file.hpp"
@@ -82,6 +84,11 @@ json evalLine(const config::CampaignFile& c, std::size_t index, const TuningProb
     line["violated"] = violatedJson(s.requirements);
   }
   if (!s.model_costs.empty()) line["model_costs"] = s.model_costs;
+  if (!s.objectives.empty()) {
+    json f = json::array();
+    for (double v : s.objectives) f.push_back(std::isfinite(v) ? json(v) : json(nullptr));
+    line["objectives"] = f;
+  }
   return line;
 }
 
@@ -119,13 +126,19 @@ void validateTuner(const config::CampaignFile& c) {
     const tuners::Box box = searchBox(c, p.params);
     tuners::Settings s = settingsOf(c);
     s.options.clear();
+    const auto make = [&](const tuners::Settings& st) {
+      if (c.objectives.empty())
+        (void)tuners::makeTuner(c.tuner.name, box, st);
+      else
+        (void)tuners::PagmoMultiTuner(c.tuner.name, box, c.objectives.size(), st);
+    };
     try {
-      (void)tuners::makeTuner(c.tuner.name, box, s);
+      make(s);
     } catch (const std::exception& e) {
       throw InputError(c.file, "tuner.name", e.what());  // names the tuner and the valid ones
     }
     try {
-      (void)tuners::makeTuner(c.tuner.name, box, settingsOf(c));
+      make(settingsOf(c));
     } catch (const std::exception& e) {
       throw InputError(c.file, "tuner.options", e.what());
     }
@@ -210,7 +223,8 @@ class RunJournal {
   std::optional<std::vector<double>> replay(Phase phase, std::size_t it,
                                             const std::vector<tuners::Point>& batch,
                                             std::vector<double>& violations,
-                                            std::vector<std::vector<std::string>>& violated) {
+                                            std::vector<std::vector<std::string>>& violated,
+                                            std::vector<std::vector<double>>& objectives) {
     if (!replaying_) return std::nullopt;
     std::size_t n = 0;
     while (cursor_ + n < old_.evals.size() && n < batch.size() &&
@@ -224,8 +238,13 @@ class RunJournal {
     std::vector<double> costs(n);
     violations.assign(n, 0.0);
     violated.assign(n, {});
+    objectives.assign(n, {});
     for (std::size_t k = 0; k < n; ++k) {
       const json& e = old_.evals[cursor_ + k];
+      if (e.contains("objectives") && e.at("objectives").is_array())
+        for (const json& v : e.at("objectives"))
+          objectives[k].push_back(v.is_number() ? v.get<double>()
+                                                : std::numeric_limits<double>::infinity());
       violations[k] = e.value("violation", 0.0);
       if (e.contains("violated")) violated[k] = e.at("violated").get<std::vector<std::string>>();
       if (e.at("x").get<std::vector<double>>() != batch[k])
@@ -342,9 +361,9 @@ void writeBestFiles(const config::CampaignFile& c, const fs::path& dir, const st
   // campaign's spread over its sampled models is in robust.json).
   config::CampaignFile nominal = c;
   nominal.uncertainty.models = 0;
-  const CandidateScore fin =
-      ctx.models == 0 ? scoreCandidate(tuned, ctx, Phase::Joint)
-                      : scoreCandidate(tuned, prepareContext(nominal), Phase::Joint);
+  const CandidateScore fin = ctx.models == 0
+                                 ? scoreCandidate(tuned, ctx, Phase::Joint)
+                                 : scoreCandidate(tuned, prepareContext(nominal), Phase::Joint);
   auto plane = [](const PlaneSummary& s) {
     return results::ScenarioOutcome::Plane{s.st, s.ov, s.iae};
   };
@@ -376,6 +395,72 @@ void writeBestFiles(const config::CampaignFile& c, const fs::path& dir, const st
   }
 }
 
+/// A phase's search: the campaign's tuner, or with objectives: a multi-objective tuner whose
+/// best is the point picked from its front (best() meanwhile: the best scalar cost, Deb's order).
+class PhaseSearch {
+ public:
+  PhaseSearch(const config::CampaignFile& c, const tuners::Box& box) {
+    if (c.objectives.empty())
+      single_ = tuners::makeTuner(c.tuner.name, box, settingsOf(c));
+    else
+      multi_ = std::make_unique<tuners::PagmoMultiTuner>(c.tuner.name, box, c.objectives.size(),
+                                                         settingsOf(c));
+  }
+  bool done() const { return single_ ? single_->done() : multi_->done(); }
+  std::vector<tuners::Point> ask() { return single_ ? single_->ask() : multi_->ask(); }
+  std::size_t iteration() const { return single_ ? single_->iteration() : multi_->iteration(); }
+  std::size_t evaluations() const {
+    return single_ ? single_->evaluations() : multi_->evaluations();
+  }
+  void tell(const std::vector<double>& costs, const std::vector<double>& violations,
+            const std::vector<std::vector<double>>& objectives, bool constrained) {
+    if (single_) {
+      constrained ? single_->tell(costs, violations) : single_->tell(costs);
+      return;
+    }
+    const std::vector<tuners::Point> batch = multi_->ask();
+    for (std::size_t k = 0; k < costs.size(); ++k) {
+      const double c = std::isfinite(costs[k]) ? costs[k] : std::numeric_limits<double>::infinity();
+      costs_.push_back(c);
+      if (std::isfinite(c) &&
+          (!best_.found() || tuners::better(c, violations[k], best_.cost, best_.violation)))
+        best_ = {batch[k], c, violations[k]};
+    }
+    multi_->tell(objectives, constrained ? violations : std::vector<double>{});
+  }
+  tuners::Best best() const { return single_ ? single_->best() : best_; }
+  const tuners::PagmoMultiTuner* multi() const { return multi_.get(); }
+  /// Multi-objective: the point at index i of the multi tuner's points, as a Best.
+  tuners::Best point(std::size_t i) const {
+    return {multi_->points()[i], costs_[i], multi_->violations()[i]};
+  }
+
+ private:
+  std::unique_ptr<tuners::Tuner> single_;
+  std::unique_ptr<tuners::PagmoMultiTuner> multi_;
+  std::vector<double> costs_;
+  tuners::Best best_;
+};
+
+/// The front of a finished multi-objective phase (front.json, front.csv) and its pick.
+std::size_t writeFrontFiles(const fs::path& dir, const config::CampaignFile& c,
+                            const TuningProblem& problem, const tuners::PagmoMultiTuner& t) {
+  results::FrontRecord f;
+  for (const auto& o : c.objectives) f.objectives.push_back(o.name);
+  for (const auto& p : problem.parameters()) f.parameters.push_back(p.name);
+  std::vector<tuners::Objectives> values;
+  const std::vector<std::size_t> front = t.front();
+  for (std::size_t i : front) {
+    f.points.push_back({problem.physical(t.points()[i]), t.values()[i], t.violations()[i]});
+    values.push_back(t.values()[i]);
+  }
+  f.picked = tuners::pickPoint(values, c.pick.weights);
+  f.pick_rule = c.pick.weights.empty() ? "knee" : "weights";
+  f.weights = c.pick.weights;
+  results::writeFront(dir, f);
+  return front.empty() ? t.points().size() : front[f.picked];
+}
+
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -400,8 +485,8 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
   ControllerSpec current = controllerSpec(c.base);
   for (const PhasePlan& plan : phasePlan(c)) {
     const TuningProblem problem(c, ctx, plan.phase, plan.params, current);
-    const std::unique_ptr<tuners::Tuner> tuner =
-        tuners::makeTuner(c.tuner.name, problem.box(), settingsOf(c));
+    PhaseSearch search(c, problem.box());
+    PhaseSearch* const tuner = &search;
     const bool constrained = c.requirements.enabled;
     PhaseResult pr;
     pr.phase = plan.phase;
@@ -412,8 +497,9 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
       const std::size_t it = tuner->iteration();
       std::vector<double> violations;
       std::vector<std::vector<std::string>> violated;
+      std::vector<std::vector<double>> objectives;
       std::optional<std::vector<double>> costs =
-          journal.replay(plan.phase, it, batch, violations, violated);
+          journal.replay(plan.phase, it, batch, violations, violated, objectives);
       const bool replayed = costs.has_value();
       if (replayed) {
         index += batch.size(), res.replayed += batch.size();
@@ -422,7 +508,9 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
         costs.emplace(batch.size());
         violations.assign(batch.size(), 0.0);
         violated.assign(batch.size(), {});
+        objectives.assign(batch.size(), {});
         for (std::size_t k = 0; k < batch.size(); ++k) {
+          objectives[k] = scores[k].objectives;
           const json line =
               evalLine(c, index++, problem, it, batch[k], problem.physical(batch[k]), scores[k]);
           journal.append(line);
@@ -439,10 +527,7 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
         if (violations[k] == 0) ++pr.feasible_evaluations;
         for (const std::string& v : violated[k]) ++pr.violated_counts[v];
       }
-      if (constrained)
-        tuner->tell(*costs, violations);
-      else
-        tuner->tell(*costs);
+      tuner->tell(*costs, violations, objectives, constrained);
       double bb = costs->empty() ? 0 : (*costs)[0];
       for (double v : *costs) bb = std::min(bb, v);
       history.push_back(
@@ -458,7 +543,12 @@ CampaignResult runCampaign(const config::CampaignFile& c, const RunOptions& o) {
       }
     }
     for (const auto& p : problem.parameters()) pr.names.push_back(p.name);
-    const tuners::Best b = tuner->best();
+    tuners::Best b = tuner->best();
+    if (const tuners::PagmoMultiTuner* mt = tuner->multi()) {
+      const std::size_t picked = writeFrontFiles(dir, c, problem, *mt);
+      pr.front_size = mt->front().size();
+      if (picked < mt->points().size()) b = tuner->point(picked);
+    }
     pr.cost = b.cost;
     pr.violation = b.violation;
     pr.feasible = b.found() && b.feasible();

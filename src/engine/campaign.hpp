@@ -13,6 +13,12 @@
 //                        tuned values by config::writeControllerFile (model paths absolute)
 //   best/<scenario>/     the tuned controller's simulation on each campaign scenario (traces,
 //                        metrics, as tras simulate writes them)
+//   front.json, front.csv  multi-objective campaigns (objectives:): the Pareto front over every
+//                        evaluation (results/front.hpp) and the picked point, which is the
+//                        best; the journal's eval lines carry "objectives": [...] then
+// MULTI-OBJECTIVE: a candidate's objective vector (engine::frontObjectives) is told to
+// tuners::PagmoMultiTuner (nsga2, moead) beside its violation; cost stays the scalar objective
+// (journal, history). Resume replays the journal's objectives like the costs.
 // Phases: decoupled mode tunes the horizontal parameters (cost: horizontal plane) and then the
 // vertical ones (cost: vertical plane) on a base whose horizontal part is the tuned one; a phase
 // without parameters is skipped. Joint mode is one phase over all parameters (cost: both).
@@ -77,6 +83,8 @@ struct PhaseResult {
   double violation = 0;
   std::size_t feasible_evaluations = 0;
   std::map<std::string, std::size_t> violated_counts;
+  /// Multi-objective (objectives:): the points of front.json; the best is its picked point.
+  std::size_t front_size = 0;
   /// The requirement violated by the most evaluations, with its count ("" if none).
   std::string mostViolated() const;
 };

@@ -29,7 +29,7 @@ int planesScored(Phase p) {
 }
 
 PlaneSummary summary(const metrics::PlaneMetrics& m) {
-  return {m.settling_time, m.overshoot, m.iae, m.tv};
+  return {m.settling_time, m.overshoot, m.iae, m.tv, m.iac, m.valid, m.has_step, m.settled};
 }
 
 bool stepRequirements(const RequirementSet& r) {

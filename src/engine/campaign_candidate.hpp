@@ -65,6 +65,8 @@ CampaignContext prepareContext(const config::CampaignFile& c);
 
 struct PlaneSummary {
   double st = 0, ov = 0, iae = 0, tv = 0;
+  double iac = 0;                                      ///< for the front objectives (problem.hpp)
+  bool valid = true, has_step = true, settled = true;  ///< metrics::PlaneMetrics' flags
 };
 struct ScenarioScore {
   CandidateStatus status = CandidateStatus::Ok;
@@ -81,6 +83,7 @@ struct CandidateScore {
   RequirementScore requirements;    ///< loops and runs merged (largest amount per requirement)
   double violation = 0;             ///< requirements.total(); 0 = feasible
   std::vector<double> model_costs;  ///< robust: the cost on each sampled model
+  std::vector<double> objectives;   ///< multi-objective campaigns (TuningProblem::batchCost)
 };
 
 /// Design stage: the controller, or nullopt with the reason in `failure`; planes in `shared`

@@ -3,7 +3,8 @@
 // Holds the box in tuner coordinates, the phase's search parameters, the base controller every
 // candidate starts from and the prepared scenarios (shared between phases). A candidate is the
 // base with the physical values applied (engine::applyParameters); a batch is scored by the TBB
-// batch evaluator, bit-identical for any thread count.
+// batch evaluator, bit-identical for any thread count. A multi-objective campaign
+// (c.objectives) also gets each candidate's objective vector (CandidateScore::objectives).
 #include <memory>
 #include <span>
 #include <vector>
@@ -30,8 +31,10 @@ class TuningProblem {
   std::vector<double> physical(const tuners::Point& x) const;
   /// The base with the physical values applied.
   ControllerSpec candidate(std::span<const double> values) const;
-  /// Scores of a batch of points (tuner coordinates); threads ≤ 0: all cores.
+  /// Scores of a batch of points (tuner coordinates); threads ≤ 0: all cores. With objectives,
+  /// every score's objectives are filled (frontObjectives).
   std::vector<CandidateScore> batchCost(const std::vector<tuners::Point>& xs, int threads) const;
+  const std::vector<config::FrontObjective>& objectives() const { return objectives_; }
 
  private:
   Phase phase_;
@@ -39,6 +42,15 @@ class TuningProblem {
   tuners::Box box_;
   ControllerSpec base_;
   std::shared_ptr<const CampaignContext> ctx_;
+  std::vector<config::FrontObjective> objectives_;
 };
+
+/// The objective vector of a scored candidate: per scenario each metric summed over both
+/// planes (a failed run or design: the scenario's failure cost; an invalid plane or a
+/// non-finite metric: 2·failure_penalty), aggregated over the scenarios with their weights by
+/// the objective's aggregate, and on sampled models over the models (the objective's :mean or
+/// :worst, else the campaign's uncertainty aggregate).
+std::vector<double> frontObjectives(const CandidateScore& s, const CampaignContext& ctx,
+                                    const std::vector<config::FrontObjective>& objectives);
 
 }  // namespace tras::engine

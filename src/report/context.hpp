@@ -58,6 +58,7 @@ void openRunSection(Ctx& c);
 void campaignSection(Ctx& c);
 void evaluationSection(Ctx& c, const fs::path& edir, int level);
 void compareSection(Ctx& c);
+void frontSection(Ctx& c, int level);  ///< front.json of a multi-objective run
 void bodeSection(Ctx& c, const fs::path& adir, int level);
 void identificationSection(Ctx& c);
 

@@ -309,6 +309,7 @@ void campaignSection(Ctx& c) {
     }
   }
   bestSection(c, 2);
+  frontSection(c, 2);  // multi-objective runs only (front.json)
   convergenceSection(c, 2);
 }
 
