@@ -12,7 +12,8 @@
 // The front (front()) is taken over every point told, not only pagmo's last population.
 //
 // Options: population, penalty (1e30); nsga2 cr (0.95) eta_c (10) m (0.01) eta_m (50);
-// moead neighbours (20) CR (1) F (0.5) eta_m (20) realb (0.9) limit (2) preserve_diversity (1).
+// moead neighbours (min(20, population − 1)) CR (1) F (0.5) eta_m (20) realb (0.9) limit (2)
+// preserve_diversity (1).
 #include <memory>
 #include <string>
 #include <vector>

@@ -244,6 +244,9 @@ PagmoReplay::PagmoReplay(const std::string& algorithm, const Box& box, std::size
                                                         static_cast<std::size_t>(s.hi)))
                           : r.get(s.key, s.fallback, s.lo, s.hi);
   r.finish();
+  // MOEA/D's neighbourhood must be smaller than the population: default min(20, population − 1).
+  if (algorithm == "moead" && !r.has("neighbours"))
+    m.o["neighbours"] = static_cast<double>(std::min<std::size_t>(20, m.pop - 1));
   population_ = m.pop;
   m.batch = algorithm == "moead" ? 1 : m.pop;
   const std::size_t per_gen = m.pop;  // evaluations per generation (MOEA/D too)

@@ -32,7 +32,8 @@ const std::vector<std::string> kDefaultTuners = {
     "isres",      "esch",
     "neldermead", "bobyqa",
     "hybrid",     "lhs",
-    "random"};
+    "random",     "pagmo:cmaes",
+    "pagmo:sade", "pagmo:pso_gen"};
 
 int compare(const Options& o) {
   const config::CampaignFile c = engine::loadCampaign(o.campaign);
@@ -78,10 +79,12 @@ void addCompareCommand(CLI::App& app, std::function<int()>& run) {
   c->footer(
       "Tuner specs: a name as `tras tune` accepts (pso, hybrid, hybrid:<local>, random, lhs,\n"
       "direct-l, crs2, isres, esch, mlsl, neldermead, subplex, bobyqa, cobyla, praxis or an NLopt\n"
-      "name), optionally followed by options: --tuner \"pso constriction=1 c1=2.05 c2=2.05\".\n"
+      "name, pagmo:cmaes, pagmo:xnes, pagmo:de, pagmo:sade, pagmo:de1220, pagmo:pso_gen,\n"
+      "pagmo:sga), optionally followed by options: --tuner \"pso constriction=1 c1=2.05 "
+      "c2=2.05\".\n"
       "Without options the campaign's tuner options apply when the name is the campaign's.\n"
       "Default tuners: pso, pso with constriction, direct-l, crs2, isres, esch, neldermead,\n"
-      "bobyqa, hybrid, lhs, random.\n"
+      "bobyqa, hybrid, lhs, random, pagmo:cmaes, pagmo:sade, pagmo:pso_gen.\n"
       "Results: <out>/<campaign>/<id>/table.md, table.csv, runs/<campaign>/<tuner>_seed<k>/.\n"
       "Exit codes: 0 done, 2 bad input (campaign, tuner spec), 3 an output could not be written,\n"
       "1 internal error.");

@@ -361,9 +361,9 @@ void writeBestFiles(const config::CampaignFile& c, const fs::path& dir, const st
   // campaign's spread over its sampled models is in robust.json).
   config::CampaignFile nominal = c;
   nominal.uncertainty.models = 0;
-  const CandidateScore fin = ctx.models == 0
-                                 ? scoreCandidate(tuned, ctx, Phase::Joint)
-                                 : scoreCandidate(tuned, prepareContext(nominal), Phase::Joint);
+  const CandidateScore fin =
+      ctx.models == 0 ? scoreCandidate(tuned, ctx, Phase::Joint)
+                      : scoreCandidate(tuned, prepareContext(nominal), Phase::Joint);
   auto plane = [](const PlaneSummary& s) {
     return results::ScenarioOutcome::Plane{s.st, s.ov, s.iae};
   };
