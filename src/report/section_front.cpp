@@ -22,6 +22,25 @@ std::vector<std::size_t> shownRows(const results::FrontRecord& f) {
   return idx;
 }
 
+/// An axis label for an objective name (gnuplot enhanced text: no bare underscores).
+std::string axisLabel(const std::string& name) {
+  const auto colon = name.find(':');
+  const std::string metric = name.substr(0, colon);
+  const std::string models = colon == std::string::npos ? "" : name.substr(colon + 1);
+  std::string l = metric == "st_ov" ? "ST + OV (s + %)"
+                  : metric == "st"  ? "ST [s]"
+                  : metric == "ov"  ? "OV [%]"
+                  : metric == "iae" ? "IAE"
+                  : metric == "tv"  ? "TV"
+                  : metric == "iac" ? "IAC"
+                                    : metric;
+  std::string out;
+  for (char ch : l) out += ch == '_' ? std::string("\\_") : std::string(1, ch);
+  if (models == "worst") out += ", worst model";
+  if (models == "mean") out += ", mean over the models";
+  return out + " (both planes)";
+}
+
 void frontFigure(Ctx& c, const results::FrontRecord& f) {
   const std::size_t m = f.objectives.size();
   std::vector<std::pair<std::size_t, std::size_t>> pairs = {{0, 1}};
@@ -35,8 +54,8 @@ void frontFigure(Ctx& c, const results::FrontRecord& f) {
   for (const auto& [a, b] : pairs) {
     Panel p;
     p.title = f.objectives[a] + " vs " + f.objectives[b];
-    p.xlabel = f.objectives[a];
-    p.ylabel = f.objectives[b];
+    p.xlabel = axisLabel(f.objectives[a]);
+    p.ylabel = axisLabel(f.objectives[b]);
     Series pts{"front (" + std::to_string(f.points.size()) + " points)",
                {},
                {},
