@@ -196,3 +196,25 @@ TEST(PagmoCampaign, CmaesDecoupledThreadsAndResume) {
   const engine::CampaignResult r = engine::runCampaign(c, o);
   for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(r.phases[i].values, a.phases[i].values);
 }
+
+TEST(Front, RobustMeanAndWorstObjectives) {
+  // Three sampled models: st_ov:worst is the largest per-model ST + OV, st_ov:mean their mean,
+  // so worst ≥ mean for every candidate, with equality only where all models agree.
+  const auto c = engine::loadCampaign(
+      write("front_robust.yaml",
+            frontText("uncertainty:\n  models: 3\n  parameters:\n    - {name: J_v, relative: 0.2}\n"
+                      "    - {name: delay_samples, range: [0, 2]}\n",
+                      "nsga2", "joint", "[st_ov:mean, st_ov:worst]")));
+  ASSERT_EQ(c.objectives.size(), 2u);
+  EXPECT_EQ(c.objectives[1].models, config::FrontObjective::Models::Worst);
+  const engine::CampaignResult r = engine::runCampaign(c, opts("robust"));
+  ASSERT_TRUE(r.completed);
+  const auto all = journalObjectives(r.run_dir);
+  ASSERT_EQ(all.size(), 32u);
+  int strictly = 0;
+  for (const auto& o : all) {
+    EXPECT_GE(o[1], o[0]);
+    strictly += o[1] > o[0];
+  }
+  EXPECT_GT(strictly, 16);  // the models differ for most candidates
+}
