@@ -60,6 +60,7 @@ void evaluationSection(Ctx& c, const fs::path& edir, int level);
 /// A campaign without an assessment: the tuned controller's runs in best/<scenario>/.
 void bestRunsSection(Ctx& c, const fs::path& bdir, int level);
 void compareSection(Ctx& c);
+void frontSection(Ctx& c, int level);  ///< front.json of a multi-objective run
 void bodeSection(Ctx& c, const fs::path& adir, int level);
 void identificationSection(Ctx& c);
 void rigSection(Ctx& c);  ///< tras rig / tras plant runs (section_rig.cpp)

@@ -411,6 +411,7 @@ void campaignSection(Ctx& c) {
   bestSection(c, 2);
   requirementsSection(c, 2);
   robustSection(c, 2);
+  frontSection(c, 2);  // multi-objective runs only (front.json)
   convergenceSection(c, 2);
 }
 
