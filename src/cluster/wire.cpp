@@ -18,7 +18,7 @@ static_assert(sizeof(control::CoupledDesignSpec) == 240, "CoupledDesignSpec: clu
 static_assert(sizeof(engine::CoupledTrim) == 48, "CoupledTrim changed: update cluster/wire");
 static_assert(sizeof(engine::CoupledSpec) == 336, "CoupledSpec changed: update cluster/wire");
 static_assert(sizeof(engine::ControllerSpec) == 608, "ControllerSpec changed: cluster/wire");
-static_assert(sizeof(engine::ScenarioScore) == 168, "ScenarioScore changed: cluster/wire");
+static_assert(sizeof(engine::ScenarioScore) == 200, "ScenarioScore changed: cluster/wire");
 #endif
 static_assert(std::is_trivially_copyable_v<engine::PlaneRuntime>);
 static_assert(std::is_trivially_copyable_v<engine::CoupledRuntime>);
