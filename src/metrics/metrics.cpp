@@ -18,11 +18,13 @@ struct Prepared {
   std::span<const double> u, us;  ///< Control signals (empty, or full length).
 };
 
+/// All of x[a, b) finite. A reduction without an early exit (the usual case is all finite, and
+/// the compiler can vectorise it).
 bool finiteRange(std::span<const double> x, std::size_t a, std::size_t b) {
-  for (std::size_t k = a; k < b; ++k) {
-    if (!std::isfinite(x[k])) return false;
-  }
-  return true;
+  constexpr double kMax = std::numeric_limits<double>::max();
+  bool ok = true;
+  for (std::size_t k = a; k < b; ++k) ok &= std::abs(x[k]) <= kMax;  // false for NaN and +-inf
+  return ok;
 }
 
 /// First index k ≥ from with t_k ≥ time − eps.
@@ -32,6 +34,9 @@ std::size_t indexAt(std::span<const double> t, double time, double eps, std::siz
   return k;
 }
 
+/// The checks below, in this order (the first that fails is reported): sizes, two samples, a
+/// finite time, an increasing time, a uniform time, a window bound that is not NaN, two samples
+/// in the window, finite samples in the window. The time checks share one pass.
 Prepared prepare(const Signals& s, const Window& w) {
   Prepared p;
   const std::size_t n = s.t.size();
@@ -49,34 +54,43 @@ Prepared prepare(const Signals& s, const Window& w) {
     p.failure = "fewer than two samples";
     return p;
   }
-  if (!finiteRange(s.t, 0, n)) {
+  p.ts = s.t[1] - s.t[0];
+  constexpr double kMax = std::numeric_limits<double>::max();
+  const double tol = 1e-6 * p.ts;
+  bool finite = std::abs(s.t[0]) <= kMax, uniform = true;
+  for (std::size_t k = 1; k < n; ++k) {
+    finite &= std::abs(s.t[k]) <= kMax;
+    uniform &= !(std::abs(s.t[k] - s.t[k - 1] - p.ts) > tol);
+  }
+  if (!finite) {
     p.failure = "non-finite time sample";
     return p;
   }
-  p.ts = s.t[1] - s.t[0];
   if (!(p.ts > 0.0)) {
     p.failure = "time is not increasing";
     return p;
   }
-  for (std::size_t k = 1; k < n; ++k) {
-    if (std::abs(s.t[k] - s.t[k - 1] - p.ts) > 1e-6 * p.ts) {
-      p.failure = "time is not uniformly sampled";
-      return p;
-    }
+  if (!uniform) {
+    p.failure = "time is not uniformly sampled";
+    return p;
   }
   if (std::isnan(w.t_begin) || std::isnan(w.t_end)) {
     p.failure = "window bound is NaN";
     return p;
   }
   p.eps = 1e-9 * p.ts;
-  p.ka = indexAt(s.t, w.t_begin, p.eps);
-  p.kb = indexAt(s.t, w.t_end, p.eps, p.ka);
+  // Unbounded ends (the default window) need no search: every t_k is finite here.
+  p.ka = w.t_begin == -std::numeric_limits<double>::infinity() ? 0 : indexAt(s.t, w.t_begin, p.eps);
+  p.kb =
+      w.t_end == std::numeric_limits<double>::infinity() ? n : indexAt(s.t, w.t_end, p.eps, p.ka);
   if (p.kb - p.ka < 2) {
     p.failure = "fewer than two samples in the window";
     return p;
   }
-  if (!finiteRange(s.r, p.ka, p.kb) || !finiteRange(s.y, p.ka, p.kb) ||
-      (!p.u.empty() && (!finiteRange(p.u, p.ka, p.kb) || !finiteRange(p.us, p.ka, p.kb)))) {
+  bool window_finite = finiteRange(s.r, p.ka, p.kb) && finiteRange(s.y, p.ka, p.kb);
+  if (window_finite && !p.u.empty())
+    window_finite = finiteRange(p.u, p.ka, p.kb) && finiteRange(p.us, p.ka, p.kb);
+  if (!window_finite) {
     p.failure = "non-finite sample (NaN or Inf) in the window";
     return p;
   }
@@ -122,26 +136,34 @@ double entryTime(std::span<const double> t, std::span<const double> x, double ce
 void integrals(const Signals& s, const Prepared& p, const Options& o, PlaneMetrics& m) {
   const double ta = s.t[p.ka];
   m.samples = p.kb - p.ka;
-  for (std::size_t k = p.ka; k < p.kb; ++k) {
-    const double e = s.r[k] - s.y[k];
-    m.iae += std::abs(e);
-    m.ise += e * e;
-    m.itae += (s.t[k] - ta) * std::abs(e);
+  // One pass; each sum accumulates in sample order, as the definitions in the header.
+  double iae = 0.0, ise = 0.0, itae = 0.0;
+  if (p.u.empty()) {
+    for (std::size_t k = p.ka; k < p.kb; ++k) {
+      const double e = s.r[k] - s.y[k];
+      iae += std::abs(e);
+      ise += e * e;
+      itae += (s.t[k] - ta) * std::abs(e);
+    }
+    m.iae = iae * p.ts, m.ise = ise * p.ts, m.itae = itae * p.ts;
+    return;
   }
-  m.iae *= p.ts;
-  m.ise *= p.ts;
-  m.itae *= p.ts;
-  if (p.u.empty()) return;
   const std::span<const double> c = o.control == Control::Saturated ? p.us : p.u;
+  double iac = 0.0, tv = 0.0, u_max = 0.0, u_sat_max = 0.0;
   std::size_t saturated = 0;
   for (std::size_t k = p.ka; k < p.kb; ++k) {
-    m.iac += std::abs(c[k]);
-    if (k + 1 < p.kb) m.tv += std::abs(c[k + 1] - c[k]);
-    m.u_max = std::max(m.u_max, std::abs(p.u[k]));
-    m.u_sat_max = std::max(m.u_sat_max, std::abs(p.us[k]));
-    if (std::abs(p.us[k] - p.u[k]) > o.sat_tol) ++saturated;
+    const double e = s.r[k] - s.y[k];
+    iae += std::abs(e);
+    ise += e * e;
+    itae += (s.t[k] - ta) * std::abs(e);
+    iac += std::abs(c[k]);
+    if (k + 1 < p.kb) tv += std::abs(c[k + 1] - c[k]);
+    u_max = std::max(u_max, std::abs(p.u[k]));
+    u_sat_max = std::max(u_sat_max, std::abs(p.us[k]));
+    saturated += std::abs(p.us[k] - p.u[k]) > o.sat_tol ? 1 : 0;
   }
-  m.iac *= p.ts;
+  m.iae = iae * p.ts, m.ise = ise * p.ts, m.itae = itae * p.ts;
+  m.iac = iac * p.ts, m.tv = tv, m.u_max = u_max, m.u_sat_max = u_sat_max;
   m.sat_fraction = static_cast<double>(saturated) / static_cast<double>(m.samples);
 }
 

@@ -4,6 +4,7 @@
 // linear interpolation and linear extrapolation (as Simulink's 1-D lookup) or a pair of
 // polynomials whose argument is clamped to a speed range.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -47,6 +48,7 @@ class Characteristic {
     c.thrust_ = std::move(thrust_coeffs);
     c.speed_min_ = speed_min;
     c.speed_max_ = speed_max;
+    c.fillFixed();
     return c;
   }
 
@@ -74,6 +76,9 @@ class Characteristic {
     T x = w;
     if (wv < speed_min_) x = T(speed_min_);
     if (wv > speed_max_) x = T(speed_max_);
+    if (n_control_ > 0 && n_thrust_ > 0)  // both held in the object (up to kFixed each)
+      return {hornerN(fixed_control_.data(), n_control_, x),
+              hornerN(fixed_thrust_.data(), n_thrust_, x)};
     return {horner(control_, x), horner(thrust_, x)};
   }
 
@@ -171,6 +176,41 @@ class Characteristic {
     return i;
   }
 
+  /// Polynomials of up to kFixed coefficients are also kept in the object (fixed_*), so the
+  /// hot path reads them without following a pointer; n_* = 0 when a polynomial is longer.
+  void fillFixed() {
+    const auto fill = [](const std::vector<T>& c, std::array<T, kFixed>& f, int& n) {
+      n = 0;
+      if (c.empty() || c.size() > kFixed) return;
+      std::copy(c.begin(), c.end(), f.begin());
+      n = static_cast<int>(c.size());
+    };
+    fill(control_, fixed_control_, n_control_);
+    fill(thrust_, fixed_thrust_, n_thrust_);
+  }
+
+  /// Horner's scheme on n (1..kFixed) coefficients, highest power first.
+  TRAS_ALWAYS_INLINE static T hornerN(const T* c, int n, const T& x) {
+    switch (n) {
+      case 1:
+        return c[0];
+      case 2:
+        return hornerFixed<2>(c, x);
+      case 3:
+        return hornerFixed<3>(c, x);
+      case 4:
+        return hornerFixed<4>(c, x);
+      case 5:
+        return hornerFixed<5>(c, x);
+      case 6:
+        return hornerFixed<6>(c, x);
+      case 7:
+        return hornerFixed<7>(c, x);
+      default:
+        return hornerFixed<8>(c, x);
+    }
+  }
+
   /// Horner's scheme, coefficients highest power first; unrolled for up to 8 coefficients.
   template <std::size_t N>
   TRAS_ALWAYS_INLINE static T hornerFixed(const T* c, const T& x) {
@@ -206,6 +246,8 @@ class Characteristic {
     }
   }
 
+  static constexpr std::size_t kFixed = 8;
+
   Kind kind_ = Kind::Table;
   std::vector<double> speed_;
   std::vector<T> control_, thrust_;
@@ -213,6 +255,8 @@ class Characteristic {
   double speed_min_ = 0.0, speed_max_ = 0.0;
   std::vector<int> bucket_;  ///< tables: segment at the left end of each bucket
   double bucket_w0_ = 0.0, bucket_inv_h_ = 0.0;
+  std::array<T, kFixed> fixed_control_{}, fixed_thrust_{};  ///< polynomials: coefficients
+  int n_control_ = 0, n_thrust_ = 0;                        ///< their counts (0: see fillFixed)
 };
 
 }  // namespace tras::model

@@ -12,6 +12,14 @@
 #define TRAS_ALWAYS_INLINE inline
 #endif
 
+/// Inlines every call inside a function's body (the closed-loop stepper: steps, derivative and
+/// projection become one straight-line body).
+#if defined(__GNUC__) || defined(__clang__)
+#define TRAS_FLATTEN [[gnu::flatten]]
+#else
+#define TRAS_FLATTEN
+#endif
+
 namespace tras::model {
 
 /// The plain value of a scalar: identity for arithmetic types.

@@ -58,6 +58,16 @@ namespace detail {
 inline double quantise(double v, double q) {
   return q > 0 ? q * std::round(v / q) : v;
 }
+/// std::fmin(std::fmax(v, lo), hi), with the libm calls only when v is not strictly inside.
+inline double limit(double v, double lo, double hi) {
+  return v > lo && v < hi ? v : std::fmin(std::fmax(v, lo), hi);
+}
+/// Every entry finite (as Eigen's allFinite(), inline).
+inline bool allFinite(const model::State<double>& x) {
+  bool ok = true;
+  for (int i = 0; i < model::kStates; ++i) ok &= std::isfinite(x[i]);
+  return ok;
+}
 }  // namespace detail
 
 /// Runs N = in.r_h.size() - 1 samples from x0 into `tr`, which is reset first; its buffers'
@@ -112,7 +122,7 @@ void runClosedLoop(const Model& m, Stepper& stepper, Controller& ctrl, const Clo
       up = k >= d ? line[(k - d) % len] : model::Input<double>::Zero();
     }
     for (int j = 0; j < 2; ++j)
-      up[j] = std::fmin(std::fmax(up[j] + in.d_in[k][j], o.u_min[j]), o.u_max[j]);
+      up[j] = detail::limit(up[j] + in.d_in[k][j], o.u_min[j], o.u_max[j]);
     tr.t.push_back(static_cast<double>(k) * o.Ts);
     tr.r.push_back({in.r_h[k], in.r_v[k]});
     tr.y_seen.push_back(seen);
@@ -132,7 +142,7 @@ void runClosedLoop(const Model& m, Stepper& stepper, Controller& ctrl, const Clo
     flags = stepper.advance(x, up, o.Ts);
     const double tk = static_cast<double>(k + 1) * o.Ts;
     const char* why = nullptr;
-    if (!x.allFinite())
+    if (!detail::allFinite(x))
       why = "state became non-finite";
     else if (o.fail_at_end_stop && (flags & model::kStopH))
       why = "azimuth reached its end stop";

@@ -6,6 +6,7 @@
 // model's end stops and rotor bounds, the plant's semantics) or NoProjection (gates only).
 #include <string>
 
+#include "model/scalar.hpp"
 #include "model/types.hpp"
 
 namespace tras::sim {
@@ -33,35 +34,60 @@ struct NoProjection {
   }
 };
 
-/// One RK4 step of length h with input u held.
+// The steps are plain element loops over the state: each entry is computed with the same
+// operations in the same order as the vector formulas in the comments (bit for bit), without
+// Eigen temporaries, and the derivative is inlined into each stage.
+
+/// One RK4 step of length h with input u held:
+/// x += h/6 (k1 + 2 k2 + 2 k3 + k4), k1 = f(x), k2 = f(x + h/2 k1), k3 = f(x + h/2 k2), k4 = f(x +
+/// h k3).
 template <class Model, class T>
-inline void rk4Step(const Model& m, model::State<T>& x, const model::Input<T>& u, double h) {
+TRAS_ALWAYS_INLINE void rk4Step(const Model& m, model::State<T>& x, const model::Input<T>& u,
+                                double h) {
   using S = model::State<T>;
+  constexpr int n = model::kStates;
+  const double hh = 0.5 * h;
+  S xs;
   const S k1 = m.derivative(x, u);
-  const S k2 = m.derivative(x + (0.5 * h) * k1, u);
-  const S k3 = m.derivative(x + (0.5 * h) * k2, u);
-  const S k4 = m.derivative(x + h * k3, u);
-  x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  for (int i = 0; i < n; ++i) xs[i] = x[i] + hh * k1[i];
+  const S k2 = m.derivative(xs, u);
+  for (int i = 0; i < n; ++i) xs[i] = x[i] + hh * k2[i];
+  const S k3 = m.derivative(xs, u);
+  for (int i = 0; i < n; ++i) xs[i] = x[i] + h * k3[i];
+  const S k4 = m.derivative(xs, u);
+  const double h6 = h / 6.0;
+  for (int i = 0; i < n; ++i) x[i] += h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
 }
 
-/// One Dormand-Prince 5th-order step of length h with input u held (Simulink ode5).
+/// One Dormand-Prince 5th-order step of length h with input u held (Simulink ode5); the stage
+/// coefficients are the Butcher tableau's, each stage x + h (a_i1 k1 + ... ) as written below.
 template <class Model, class T>
-inline void dp5Step(const Model& m, model::State<T>& x, const model::Input<T>& u, double h) {
+TRAS_ALWAYS_INLINE void dp5Step(const Model& m, model::State<T>& x, const model::Input<T>& u,
+                                double h) {
   using S = model::State<T>;
+  constexpr int n = model::kStates;
+  S xs;
   const S k1 = m.derivative(x, u);
-  const S k2 = m.derivative(x + h * (1.0 / 5.0) * k1, u);
-  const S k3 = m.derivative(x + h * ((3.0 / 40.0) * k1 + (9.0 / 40.0) * k2), u);
-  const S k4 =
-      m.derivative(x + h * ((44.0 / 45.0) * k1 - (56.0 / 15.0) * k2 + (32.0 / 9.0) * k3), u);
-  const S k5 = m.derivative(x + h * ((19372.0 / 6561.0) * k1 - (25360.0 / 2187.0) * k2 +
-                                     (64448.0 / 6561.0) * k3 - (212.0 / 729.0) * k4),
-                            u);
-  const S k6 =
-      m.derivative(x + h * ((9017.0 / 3168.0) * k1 - (355.0 / 33.0) * k2 + (46732.0 / 5247.0) * k3 +
-                            (49.0 / 176.0) * k4 - (5103.0 / 18656.0) * k5),
-                   u);
-  x += h * ((35.0 / 384.0) * k1 + (500.0 / 1113.0) * k3 + (125.0 / 192.0) * k4 -
-            (2187.0 / 6784.0) * k5 + (11.0 / 84.0) * k6);
+  const double h5 = h * (1.0 / 5.0);
+  for (int i = 0; i < n; ++i) xs[i] = x[i] + h5 * k1[i];
+  const S k2 = m.derivative(xs, u);
+  for (int i = 0; i < n; ++i) xs[i] = x[i] + h * ((3.0 / 40.0) * k1[i] + (9.0 / 40.0) * k2[i]);
+  const S k3 = m.derivative(xs, u);
+  for (int i = 0; i < n; ++i)
+    xs[i] = x[i] + h * ((44.0 / 45.0) * k1[i] - (56.0 / 15.0) * k2[i] + (32.0 / 9.0) * k3[i]);
+  const S k4 = m.derivative(xs, u);
+  for (int i = 0; i < n; ++i)
+    xs[i] = x[i] + h * ((19372.0 / 6561.0) * k1[i] - (25360.0 / 2187.0) * k2[i] +
+                        (64448.0 / 6561.0) * k3[i] - (212.0 / 729.0) * k4[i]);
+  const S k5 = m.derivative(xs, u);
+  for (int i = 0; i < n; ++i)
+    xs[i] = x[i] +
+            h * ((9017.0 / 3168.0) * k1[i] - (355.0 / 33.0) * k2[i] + (46732.0 / 5247.0) * k3[i] +
+                 (49.0 / 176.0) * k4[i] - (5103.0 / 18656.0) * k5[i]);
+  const S k6 = m.derivative(xs, u);
+  for (int i = 0; i < n; ++i)
+    x[i] += h * ((35.0 / 384.0) * k1[i] + (500.0 / 1113.0) * k3[i] + (125.0 / 192.0) * k4[i] -
+                 (2187.0 / 6784.0) * k5[i] + (11.0 / 84.0) * k6[i]);
 }
 
 /// `steps` fixed steps of length h (Rk4 or Dp5) with u held, `after` applied after each step;
@@ -88,7 +114,8 @@ class FixedStepper {
   FixedStepper(const Model& m, Method method, int substeps)
       : m_(&m), method_(method), substeps_(substeps) {}
 
-  unsigned advance(model::State<double>& x, const model::Input<double>& u, double Ts) {
+  /// Flattened: the steps, the model's derivative and projection are inlined into one body.
+  TRAS_FLATTEN unsigned advance(model::State<double>& x, const model::Input<double>& u, double Ts) {
     return fixedSteps(method_, *m_, x, u, Ts / substeps_, substeps_, ProjectLimits{});
   }
 
