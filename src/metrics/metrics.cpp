@@ -272,7 +272,8 @@ PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
         break;
       }
     }
-    if (k0 < p.kb) {
+    const bool found = k0 < p.kb;
+    if (found) {
       m.y_init = o.y_init_from_output ? s.y[k0] : s.r[k0 - 1];
     } else if (std::abs(s.r[p.ka] - s.y[p.ka]) > o.edge_tol) {
       k0 = p.ka;  // the window opens on a pending step
@@ -282,7 +283,9 @@ PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
       m.has_step = true;
       m.t0 = s.t[k0];
       m.y_ref = s.r[k0];
-      k1 = k0 + 1;
+      // The step range ends at the next jump. A pending step has none: the scan above found
+      // no jump after ka (r is finite in the window, so none was skipped there).
+      k1 = found ? k0 + 1 : p.kb;
       while (k1 < p.kb && !isJump(s.r, k1, o.edge_tol)) ++k1;
     }
   }

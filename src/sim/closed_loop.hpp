@@ -62,6 +62,12 @@ inline double quantise(double v, double q) {
 inline double limit(double v, double lo, double hi) {
   return v > lo && v < hi ? v : std::fmin(std::fmax(v, lo), hi);
 }
+/// Marks the run failed at time tk (kept out of the flattened loop).
+[[gnu::noinline]] inline void fail(ClosedLoopTrace& tr, const char* why, double tk) {
+  tr.failed = true;
+  tr.fail_time = tk;
+  tr.failure = std::string(why) + " at t = " + std::to_string(tk) + " s";
+}
 /// Every entry finite (as Eigen's allFinite(), inline).
 inline bool allFinite(const model::State<double>& x) {
   bool ok = true;
@@ -72,11 +78,11 @@ inline bool allFinite(const model::State<double>& x) {
 
 /// Runs N = in.r_h.size() - 1 samples from x0 into `tr`, which is reset first; its buffers'
 /// capacity is kept, so a trace reused across runs (one per thread in a campaign) allocates
-/// nothing after the first run.
+/// nothing after the first run. Flattened: controller step, stepper and trace writes are inlined.
 template <class Model, class Stepper, class Controller>
-void runClosedLoop(const Model& m, Stepper& stepper, Controller& ctrl, const ClosedLoopInputs& in,
-                   const ClosedLoopOptions& o, const model::State<double>& x0,
-                   ClosedLoopTrace& tr) {
+TRAS_FLATTEN void runClosedLoop(const Model& m, Stepper& stepper, Controller& ctrl,
+                                const ClosedLoopInputs& in, const ClosedLoopOptions& o,
+                                const model::State<double>& x0, ClosedLoopTrace& tr) {
   tr.t.clear(), tr.r.clear(), tr.y_seen.clear(), tr.y_meas.clear(), tr.x.clear();
   tr.u.clear(), tr.u_sat.clear(), tr.u_plant.clear(), tr.est.clear(), tr.flags.clear();
   tr.samples_at_limit = {0, 0, 0, 0};
@@ -152,9 +158,7 @@ void runClosedLoop(const Model& m, Stepper& stepper, Controller& ctrl, const Clo
              std::abs(m.rotorSpeedV(x)) > o.max_rotor_rpm)
       why = "rotor overspeed";
     if (why) {
-      tr.failed = true;
-      tr.fail_time = tk;
-      tr.failure = std::string(why) + " at t = " + std::to_string(tk) + " s";
+      detail::fail(tr, why, tk);
       break;
     }
   }
