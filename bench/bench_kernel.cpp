@@ -57,13 +57,23 @@ inline double horner(const double (&c)[6], double w) {
   return a;
 }
 
+/// kCos: also the cos gravity term with its coefficient A1 - B1 = 0 of this model, as a general
+/// paper-model loop computes it (sin and cos of the pitch: one sincos instead of a sin); a
+/// second floor, timed to show what the engine's generality costs there.
+template <bool kCos = false>
 inline void plant(const double* x, double uh, double uv, double* dx) {
   const double wh = x[2] / kIh, wv = x[5] / kIv;
   dx[0] = x[1] / kJh;
   dx[1] = kLt * horner(kThrustH, wh) - (kKh / kJh) * x[1];
   dx[2] = uh - horner(kControlH, wh);
   dx[3] = x[4] / kJv;
-  dx[4] = kLm * horner(kThrustV, wv) - (kKv / kJv) * x[4] - kGC1 * std::sin(x[3]);
+  if constexpr (kCos) {
+    volatile double a1_b1 = 0.0;  // not folded: the term is computed, as with a general A1 - B1
+    dx[4] = kLm * horner(kThrustV, wv) - (kKv / kJv) * x[4] - a1_b1 * std::cos(x[3]) -
+            kGC1 * std::sin(x[3]);
+  } else {
+    dx[4] = kLm * horner(kThrustV, wv) - (kKv / kJv) * x[4] - kGC1 * std::sin(x[3]);
+  }
   dx[5] = uv - horner(kControlV, wv);
 }
 
@@ -71,6 +81,7 @@ struct RefResult {
   double alpha_h = 0, alpha_v = 0, iae_h = 0, iae_v = 0;
 };
 
+template <bool kCos = false>
 RefResult referenceRun(const RefPlane (&c)[2], double r_h, double r_v, double Ts, int N) {
   double x[6] = {}, e[2][3] = {}, xa[2] = {}, u[2], iae[2] = {};
   const double r[2] = {r_h, r_v};
@@ -92,13 +103,13 @@ RefResult referenceRun(const RefPlane (&c)[2], double r_h, double r_v, double Ts
       u[j] = us;
     }
     double k1[6], k2[6], k3[6], k4[6], xs[6];
-    plant(x, u[0], u[1], k1);
+    plant<kCos>(x, u[0], u[1], k1);
     for (int i = 0; i < 6; ++i) xs[i] = x[i] + 0.5 * Ts * k1[i];
-    plant(xs, u[0], u[1], k2);
+    plant<kCos>(xs, u[0], u[1], k2);
     for (int i = 0; i < 6; ++i) xs[i] = x[i] + 0.5 * Ts * k2[i];
-    plant(xs, u[0], u[1], k3);
+    plant<kCos>(xs, u[0], u[1], k3);
     for (int i = 0; i < 6; ++i) xs[i] = x[i] + Ts * k3[i];
-    plant(xs, u[0], u[1], k4);
+    plant<kCos>(xs, u[0], u[1], k4);
     for (int i = 0; i < 6; ++i) x[i] += (Ts / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   }
   return {x[0], x[3], Ts * iae[0], Ts * iae[1]};
@@ -140,9 +151,10 @@ Setup& setup() {
   return *s;
 }
 
+template <bool kCos = false>
 RefResult reference(const RefPlane (&c)[2]) {
   const Setup& s = setup();
-  return referenceRun(c, 0.8, 0.3, s.scenario.Ts, s.N);
+  return referenceRun<kCos>(c, 0.8, 0.3, s.scenario.Ts, s.N);
 }
 
 double threadCpuSeconds() {
@@ -154,7 +166,7 @@ double threadCpuSeconds() {
 /// The reference against the shared file's printout, and the engine against the reference.
 bool check() {
   Setup& s = setup();
-  const RefResult eu = reference(s.euler), ex = reference(s.exact);
+  const RefResult eu = reference(s.euler), ex = reference(s.exact), ec = reference<true>(s.exact);
   engine::Evaluation ev;
   engine::evaluate(s.prepared, s.built.controller, ev);
   const double eh = ev.trace.y_seen.back()[0], evv = ev.trace.y_seen.back()[1];
@@ -168,11 +180,12 @@ bool check() {
       "%.12f %.12f\n",
       ex.alpha_h, ex.alpha_v, ex.iae_h, ex.iae_v, eh, evv, ev.horizontal.iae, ev.vertical.iae);
   const auto near = [](double a, double b, double tol) { return std::abs(a - b) <= tol; };
-  const bool ok = near(eu.alpha_h + eu.alpha_v, 1.1, 5e-7) && near(eu.iae_h, 1.1274, 5e-5) &&
-                  near(eu.iae_v, 0.3408, 5e-5) && near(ex.alpha_h, eh, 1e-9) &&
-                  near(ex.alpha_v, evv, 1e-9) &&
-                  // the engine's IAE also counts the last sample (k = N), whose error is ~0
-                  near(ex.iae_h, ev.horizontal.iae, 1e-8) && near(ex.iae_v, ev.vertical.iae, 1e-8);
+  const bool ok =
+      near(eu.alpha_h + eu.alpha_v, 1.1, 5e-7) && near(eu.iae_h, 1.1274, 5e-5) &&
+      near(eu.iae_v, 0.3408, 5e-5) && near(ex.alpha_h, eh, 1e-9) && near(ex.alpha_v, evv, 1e-9) &&
+      // the engine's IAE also counts the last sample (k = N), whose error is ~0
+      near(ex.iae_h, ev.horizontal.iae, 1e-8) && near(ex.iae_v, ev.vertical.iae, 1e-8) &&
+      ec.alpha_h == ex.alpha_h && ec.alpha_v == ex.alpha_v && ec.iae_v == ex.iae_v;
   std::printf("check: %s\n", ok ? "same work, same answer" : "MISMATCH");
   return ok;
 }
@@ -198,12 +211,13 @@ void BM_EngineEvaluation(benchmark::State& st) {
 }
 BENCHMARK(BM_EngineEvaluation)->Unit(benchmark::kMicrosecond);
 
-/// Both, alternately, on the thread CPU clock: ratio = engine CPU time / reference CPU time.
+/// All three, alternately, on the thread CPU clock: ratio = engine CPU time / reference CPU
+/// time; ratio_sincos = the same against the reference that also computes the zero cos term.
 void BM_KernelRatio(benchmark::State& st) {
   Setup& s = setup();
   engine::Evaluation ev;
   engine::evaluate(s.prepared, s.built.controller, ev);
-  double t_ref = 0, t_eng = 0;
+  double t_ref = 0, t_eng = 0, t_cos = 0;
   for (auto _ : st) {
     const double t0 = threadCpuSeconds();
     benchmark::DoNotOptimize(reference(s.exact));
@@ -211,12 +225,16 @@ void BM_KernelRatio(benchmark::State& st) {
     engine::evaluate(s.prepared, s.built.controller, ev);
     benchmark::DoNotOptimize(ev.horizontal.iae);
     const double t2 = threadCpuSeconds();
-    t_ref += t1 - t0, t_eng += t2 - t1;
+    benchmark::DoNotOptimize(reference<true>(s.exact));
+    const double t3 = threadCpuSeconds();
+    t_ref += t1 - t0, t_eng += t2 - t1, t_cos += t3 - t2;
   }
   const double n = static_cast<double>(st.iterations());
   st.counters["reference_us"] = 1e6 * t_ref / n;
+  st.counters["reference_sincos_us"] = 1e6 * t_cos / n;
   st.counters["engine_us"] = 1e6 * t_eng / n;
   st.counters["ratio"] = t_eng / t_ref;
+  st.counters["ratio_sincos"] = t_eng / t_cos;
 }
 BENCHMARK(BM_KernelRatio)->Unit(benchmark::kMicrosecond);
 
