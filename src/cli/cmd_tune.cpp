@@ -8,6 +8,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -57,6 +58,18 @@ class SigintGuard {
   void (*previous_)(int) = SIG_DFL;
 };
 
+/// Test hook (documented in `tras tune --help`): with TRAS_TEST_INTERRUPT_AFTER_EVALS=N in the
+/// environment, the process raises SIGINT at itself after the first batch that ran (not
+/// replayed) and brought the run to >= N evaluations: the same path as a Ctrl-C at that moment,
+/// deterministic however fast the machine. 0 or unparsable: off.
+std::size_t interruptAfterEvals() {
+  const char* e = std::getenv("TRAS_TEST_INTERRUPT_AFTER_EVALS");
+  if (!e) return 0;
+  char* end = nullptr;
+  const unsigned long long n = std::strtoull(e, &end, 10);
+  return end != e && *end == '\0' ? static_cast<std::size_t>(n) : 0;
+}
+
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -90,6 +103,10 @@ class Progress {
   }
 
   bool onBatch(const engine::BatchReport& r) {
+    if (interrupt_after_ > 0 && !r.replayed && r.total_evaluations >= interrupt_after_) {
+      interrupt_after_ = 0;
+      std::raise(SIGINT);
+    }
     const auto now = Clock::now();
     PhaseStats* ps = find(r.phase);
     if (ps) {
@@ -146,6 +163,8 @@ class Progress {
   }
 
   std::size_t budget_;
+  std::size_t interrupt_after_ = interruptAfterEvals();
+  std::size_t interrupt_after_ = interruptAfterEvals();
   bool show_;
   bool printed_ = false;
   std::vector<PhaseStats> phases_;
@@ -311,6 +330,8 @@ void addTuneCommand(CLI::App& app, std::function<int()>& run) {
       "tuner, a partial batch is dropped, and the run continues. The result equals that of an\n"
       "uninterrupted run. Ctrl-C stops after the current batch, leaving a consistent journal,\n"
       "prints the resume command and exits 130.\n"
+      "Test hook: TRAS_TEST_INTERRUPT_AFTER_EVALS=N makes the run interrupt itself (as Ctrl-C)\n"
+      "after the first batch it runs that brings the run to N evaluations or more.\n"
       "Exit codes: 0 done, 2 bad input (campaign file, unknown tuner, run exists, journal\n"
       "mismatch, run in use by another tras process: the run folder is locked while a tune or\n"
       "resume writes it), 3 an output could not be written (disk full), 1 internal error,\n"

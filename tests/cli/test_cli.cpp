@@ -608,22 +608,20 @@ TEST(Cli, InterruptedTunePrintsAResumeCommandWithOut) {
   const fs::path out = campaign.parent_path() / "results_sigint";
   fs::remove_all(out);
   const fs::path err = out.parent_path() / "sigint.err";
-  // SIGINT once the journal holds its first batch (the campaign runs 6 batches of 4-8).
+  // SIGINT after the first batch (the campaign runs 6 batches of 4-8): the test hook raises it
+  // in the process itself, so the run is interrupted however fast the machine is.
   const std::string journal = (out / "tiny_pso" / "i1" / "journal.jsonl").string();
-  const std::string script = std::string(TRAS_BINARY) + " tune " + campaign.string() +
+  const std::string script = "TRAS_TEST_INTERRUPT_AFTER_EVALS=1 " + std::string(TRAS_BINARY) +
+                             " tune " + campaign.string() +
                              " --quiet --no-report --threads 1 --out " + out.string() +
-                             " --run i1 2> " + err.string() +
-                             " & p=$!; for i in $(seq 600); do "
-                             "[ -f " +
-                             journal + " ] && [ $(wc -l < " + journal +
-                             ") -gt 2 ] && break; sleep 0.05; done; kill -INT $p; wait $p; echo "
-                             "$? > " +
-                             err.string() + ".rc";
+                             " --run i1 2> " + err.string() + "; echo $? > " + err.string() + ".rc";
   std::system(("bash -c '" + script + "'").c_str());
   const std::string msg = slurp(err);
   const int rc = std::stoi(slurp(err.string() + ".rc"));
-  if (rc == 0) GTEST_SKIP() << "the run finished before the interrupt reached it";
   EXPECT_EQ(rc, 130) << msg;
+  EXPECT_FALSE(fs::exists(out / "tiny_pso" / "i1" / "best.json"));
+  const std::string text = slurp(journal);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 8) << text;  // header + one batch
   const std::string expect = "resume with: tras tune " + campaign.string() + " --out " +
                              out.string() + " --run i1 --resume --no-report";
   ASSERT_NE(msg.find(expect), std::string::npos) << msg;
