@@ -2,9 +2,10 @@
 // command line, the expected exit code and a fragment the message must contain. Kinds: YAML
 // structure (duplicate and complex keys), implausible model values, memory that cannot fit,
 // references that overflow, damaged journals, output folders that would mix runs, writes that
-// cannot succeed. The test prints how many cases of each kind passed.
+// cannot succeed. Every command runs under a 2 GiB address-space limit (limited_run.hpp): an
+// input that would need more must be refused up front (exit 2), never end in std::bad_alloc or
+// a signal. The test prints how many cases of each kind passed.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -15,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/cli/limited_run.hpp"
 #include "util/file.hpp"
 
 namespace fs = std::filesystem;
@@ -43,16 +45,6 @@ std::string replaced(std::string s, const std::string& a, const std::string& b) 
   else
     s.replace(p, a.size(), b);
   return s;
-}
-
-int runTras(const std::string& args, std::string& err) {
-  const fs::path log = fs::temp_directory_path() / ("tras_bad_err_" + std::to_string(getpid()));
-  const std::string cmd =
-      std::string(TRAS_BINARY) + " " + args + " > /dev/null 2> '" + log.string() + "'";
-  const int st = std::system(cmd.c_str());
-  err = tras::util::tryReadFile(log.string()).value_or("");
-  fs::remove(log);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
 const std::string& modelText() {
@@ -541,7 +533,7 @@ TEST(BadInput, EveryCaseExitsAsPromisedWithItsMessage) {
       std::ofstream(d / rel) << text;
     }
     std::string err;
-    const int rc = runTras(replaceAll(c.args, "{d}", d.string()), err);
+    const int rc = tras::test::runTrasLimited(replaceAll(c.args, "{d}", d.string()), err);
     const bool ok = rc == c.exit_code && err.find(c.fragment) != std::string::npos &&
                     err.find("internal error") == std::string::npos &&
                     err.find("[json.exception") == std::string::npos;

@@ -56,7 +56,9 @@ std::vector<std::string> lines(const std::string& text) {
   return v;
 }
 
-std::string slurp(const fs::path& p) { return util::tryReadFile(p.string()).value_or("<missing>"); }
+std::string slurp(const fs::path& p) {
+  return util::tryReadFile(p.string()).value_or("<missing>");
+}
 
 struct Rng {
   std::uint64_t s;

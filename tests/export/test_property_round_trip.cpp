@@ -35,14 +35,16 @@ struct Rng {
     return s >> 11;
   }
   double uniform(double a, double b) { return a + (b - a) * (next() / 9007199254740992.0); }
-  double logUniform(double a, double b) { return std::pow(10.0, uniform(std::log10(a), std::log10(b))); }
+  double logUniform(double a, double b) {
+    return std::pow(10.0, uniform(std::log10(a), std::log10(b)));
+  }
 };
 
 /// A description with the characters the text formats must quote or keep in comments.
 std::string oddText(Rng& r) {
-  static const char* parts[] = {"plain", "quote ' and \"", "back\\slash", "percent % 100",
-                                "*/ end of comment", "line\nbreak", "tab\there", "µ unicode °",
-                                "semicolon; x = 1", "// slashes"};
+  static const char* parts[] = {
+      "plain",       "quote ' and \"", "back\\slash", "percent % 100",    "*/ end of comment",
+      "line\nbreak", "tab\there",      "µ unicode °", "semicolon; x = 1", "// slashes"};
   std::string s;
   for (int i = 0; i < 3; ++i) s += std::string(parts[r.next() % 10]) + " ";
   return s;
@@ -116,8 +118,10 @@ void expectSameBlocks(const tras::runtime::GainFile& a, const tras::runtime::Gai
     EXPECT_EQ(x.Cd, y.Cd) << what << " " << x.name;
   }
   const auto &p = a.ccpidc, &q = b.ccpidc;
-  for (auto [s, t] : {std::pair{&p.h_to_uh, &q.h_to_uh}, {&p.v_to_uv, &q.v_to_uv},
-                      {&p.h_to_uv, &q.h_to_uv}, {&p.v_to_uh, &q.v_to_uh}}) {
+  for (auto [s, t] : {std::pair{&p.h_to_uh, &q.h_to_uh},
+                      {&p.v_to_uv, &q.v_to_uv},
+                      {&p.h_to_uv, &q.h_to_uv},
+                      {&p.v_to_uh, &q.v_to_uh}}) {
     EXPECT_EQ(s->kp, t->kp) << what;
     EXPECT_EQ(s->ki, t->ki) << what;
     EXPECT_EQ(s->kd, t->kd) << what;
@@ -234,8 +238,9 @@ TEST(GainFileProperty, EveryValidSetRoundTripsAndEveryTruncationIsRefused) {
       if (testing::Test::HasFatalFailure()) return;
     }
   EXPECT_EQ(n.sets, 54);
-  std::printf("  %d gain sets round-tripped in 4 formats; %d JSON and %d .mat truncations refused\n",
-              n.sets, n.json_cuts, n.mat_cuts);
+  std::printf(
+      "  %d gain sets round-tripped in 4 formats; %d JSON and %d .mat truncations refused\n",
+      n.sets, n.json_cuts, n.mat_cuts);
   fs::remove_all(dir);
 }
 
