@@ -164,7 +164,6 @@ class Progress {
 
   std::size_t budget_;
   std::size_t interrupt_after_ = interruptAfterEvals();
-  std::size_t interrupt_after_ = interruptAfterEvals();
   bool show_;
   bool printed_ = false;
   std::vector<PhaseStats> phases_;

@@ -4,9 +4,10 @@
 // and read back: the runtime loader's blocks and the canonical document equal the in-memory ones
 // bit for bit (JSON), and so do the variables of the .m, .h and .mat (the text formats print the
 // shortest round-trip form of every double, so no tolerance is needed: 0 ULP); verify passes on
-// all four. Every truncation of a valid JSON or .mat file is refused: all cut points for the
-// first set of each controller, 61 deterministic cut points (a fixed-seed sample plus the last
-// 8 bytes) for the others.
+// all four. Truncations are refused: of the JSON every cut point for the first (shipped) set of
+// each controller and 61 deterministic cut points (a fixed-seed sample plus the last 8 bytes)
+// for the others; of the .mat the 61 deterministic cut points of every set (every cut point of
+// the shipped paper .mat: test_mat_reader.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,6 +21,7 @@
 #include "runtime/gain_file.hpp"
 #include "runtime/json.hpp"
 #include "tests/export/export_test_util.hpp"
+#include "util/error.hpp"
 
 namespace {
 
@@ -159,7 +161,7 @@ std::vector<std::size_t> cutPoints(std::size_t n, bool full, Rng& r) {
 }
 
 struct Counts {
-  int sets = 0, json_cuts = 0, mat_cuts = 0;
+  int sets = 0, json_cuts = 0, mat_cuts = 0, redrawn = 0;
 };
 
 void checkSet(const GainSet& gs, const fs::path& dir, bool full_cuts, Rng& r, Counts& n,
@@ -209,7 +211,7 @@ void checkSet(const GainSet& gs, const fs::path& dir, bool full_cuts, Rng& r, Co
   const std::string mat = tras::test::readFile(dir / "g.mat");
   const fs::path cut = dir / "cut" / "g.mat";
   fs::create_directories(cut.parent_path());
-  for (std::size_t k : cutPoints(mat.size(), full_cuts, r)) {
+  for (std::size_t k : cutPoints(mat.size(), false, r)) {
     tras::test::writeFile(cut, mat.substr(0, k));
     const auto v = tras::exporter::verify(cut.string(), Ts);
     EXPECT_FALSE(v.ok) << what << ": the .mat cut at byte " << k << " was accepted";
@@ -233,14 +235,27 @@ TEST(GainFileProperty, EveryValidSetRoundTripsAndEveryTruncationIsRefused) {
   for (const auto& c : controllers)
     for (int i = 0; i < c.samples; ++i) {
       const std::string what = std::string(c.name) + " #" + std::to_string(i);
-      const GainSet gs = gainSet(perturbed(c.name, r, i == 0));
+      // A draw the builder refuses (an unstable sampled design: the coupled LQI with some
+      // weights) is drawn again; the refusals are counted.
+      GainSet gs;
+      for (int attempt = 0;; ++attempt) {
+        ASSERT_LT(attempt, 20) << what;
+        try {
+          gs = gainSet(perturbed(c.name, r, i == 0));
+          break;
+        } catch (const tras::InputError& e) {
+          ASSERT_NE(i, 0) << what << ": the shipped controller is refused: " << e.what();
+          ++n.redrawn;
+        }
+      }
       checkSet(gs, dir, i == 0, r, n, what);
       if (testing::Test::HasFatalFailure()) return;
     }
   EXPECT_EQ(n.sets, 54);
   std::printf(
-      "  %d gain sets round-tripped in 4 formats; %d JSON and %d .mat truncations refused\n",
-      n.sets, n.json_cuts, n.mat_cuts);
+      "  %d gain sets round-tripped in 4 formats (%d draws refused by the builder, redrawn); %d "
+      "JSON and %d .mat truncations refused\n",
+      n.sets, n.redrawn, n.json_cuts, n.mat_cuts);
   fs::remove_all(dir);
 }
 
