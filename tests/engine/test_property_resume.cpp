@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -77,10 +78,11 @@ void checkResumeAtRandomLines(const std::string& tuner, const std::string& optio
   ASSERT_TRUE(full.completed);
   const fs::path fdir = full.run_dir;
   const std::string campaign_copy = fs::path(c.file).filename().string();
-  const std::vector<std::string> journal = lines(slurp(fdir / results::kJournal));
+  const std::vector<std::string> journal = lines(slurp(fdir / results::file::kJournal));
   ASSERT_GT(journal.size(), 8u) << tuner;  // header + evaluations of both phases
   const std::size_t evals = journal.size() - 1;
   Rng r{0x5eed0000u + evals};
+  std::string tried;
   for (int i = 0; i < cuts; ++i) {
     const std::size_t k = r.below(evals);  // evaluation lines kept (0: the header alone)
     const bool torn = i % 2 == 1;
@@ -92,7 +94,7 @@ void checkResumeAtRandomLines(const std::string& tuner, const std::string& optio
     std::string text;
     for (std::size_t l = 0; l <= k; ++l) text += journal[l];
     if (torn) text += journal[k + 1].substr(0, 1 + r.below(journal[k + 1].size() - 1));
-    std::ofstream(dir / results::kJournal, std::ios::binary) << text;
+    std::ofstream(dir / results::file::kJournal, std::ios::binary) << text;
 
     engine::RunOptions ro = o;
     ro.run_id = id;
@@ -101,12 +103,15 @@ void checkResumeAtRandomLines(const std::string& tuner, const std::string& optio
     const std::string what = tuner + " cut after " + std::to_string(k) + " of " +
                              std::to_string(evals) + " evaluations" + (torn ? " + torn line" : "");
     ASSERT_TRUE(resumed.completed) << what;
+    tried += " " + std::to_string(k) + (torn ? "+torn" : "") + " (replayed " +
+             std::to_string(resumed.replayed) + ")";
     EXPECT_LE(resumed.replayed, k) << what;
     EXPECT_EQ(resumed.replayed + resumed.evaluations, evals) << what;
-    EXPECT_EQ(slurp(dir / results::kHistory), slurp(fdir / results::kHistory)) << what;
-    EXPECT_EQ(slurp(dir / results::kBest), slurp(fdir / results::kBest)) << what;
-    EXPECT_EQ(lines(slurp(dir / results::kJournal)), journal) << what;
+    EXPECT_EQ(slurp(dir / results::file::kHistory), slurp(fdir / results::file::kHistory)) << what;
+    EXPECT_EQ(slurp(dir / results::file::kBest), slurp(fdir / results::file::kBest)) << what;
+    EXPECT_EQ(lines(slurp(dir / results::file::kJournal)), journal) << what;
   }
+  std::printf("  %s: %zu evaluations; cut after%s\n", tuner.c_str(), evals, tried.c_str());
 }
 
 }  // namespace
