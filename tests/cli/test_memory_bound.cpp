@@ -117,7 +117,7 @@ TEST(MemoryBound, MutatedGainFilesAreRefusedWithinTheAddressLimit) {
   // JSON: numbers become absurd sizes or lengths, and random bytes change.
   const std::string json = tras::util::readFile((d / "good" / "g.json").string());
   std::vector<std::string> json_inputs;
-  for (const char* from : {"\"nx\": 3", "\"rows\": 1", "\"cols\": 3", "\"Ts\": 0.01"}) {
+  for (const char* from : {"\"nx\": 3", "\"nu\": 1", "\"ny\": 1", "\"value\": 0.01"}) {
     const std::size_t p = json.find(from);
     if (p == std::string::npos) continue;
     for (const char* to : {"1900000000", "1e308", "-1", "99999999999999999999"}) {
