@@ -1,7 +1,8 @@
 // Mutated files never grow `tras` beyond a bound (issue 18: a 2.2 KB gain .mat declaring
 // 1 x 1.9e9 grew `verify` to 15.8 GB; a 758-byte data .mat made matio ask for ~103 GB). Every
 // command runs under a 2 GiB address-space limit (limited_run.hpp) on deterministic mutations
-// (fixed seed) of an exported gain .mat and .json (`tras verify`) and of the rig-log fixture
+// (fixed seed) of an exported gain .mat and .json (`tras verify`; the JSON's forged contents
+// re-signed) and of the rig-log fixture
 // rig_real_layout.mat (`tras identify`, a two-iteration fit): each size field of the first
 // variables set to absurd values, and random byte flips. Every run must end with exit 0 (the
 // mutation left a valid file) or 2 (refused with a message), never an internal error, a
@@ -13,9 +14,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "runtime/gain_file.hpp"
+#include "runtime/json.hpp"
 #include "tests/cli/limited_run.hpp"
 #include "util/file.hpp"
 
@@ -23,7 +27,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+namespace json = tras::runtime::json;
 const std::string kSrc = TRAS_SOURCE_DIR;
+
+json::Value* member(json::Value& v, const std::string& key) {
+  for (auto& m : v.object)
+    if (m.first == key) return &m.second;
+  ADD_FAILURE() << "no member " << key;
+  static json::Value none;
+  return &none;
+}
 
 struct Rng {
   std::uint64_t s;
@@ -114,23 +127,31 @@ TEST(MemoryBound, MutatedGainFilesAreRefusedWithinTheAddressLimit) {
   // variables then read back unchanged and the checksum passes.
   EXPECT_GE(tm.refused, static_cast<int>(mat_inputs.size()) * 4 / 5);
 
-  // JSON: numbers become absurd sizes or lengths, and random bytes change.
+  // JSON, re-signed (the checksum is public, so forged content reaches every check): block
+  // sizes and the sample time become absurd, a gain matrix gets 10^5 rows; then unsigned
+  // damage: deep nesting, an unterminated 1 MB string, random bytes.
   const std::string json = tras::util::readFile((d / "good" / "g.json").string());
   std::vector<std::string> json_inputs;
-  for (const char* from : {"\"nx\": 3", "\"nu\": 1", "\"ny\": 1", "\"value\": 0.01"}) {
-    const std::size_t p = json.find(from);
-    if (p == std::string::npos) continue;
-    for (const char* to : {"1900000000", "1e308", "-1", "99999999999999999999"}) {
-      std::string b = json;
-      const std::size_t colon = b.find(':', p);
-      b.replace(colon + 2, std::strlen(from) - (colon + 2 - p), to);
-      json_inputs.push_back(b);
-    }
-  }
+  const auto forged = [&](const std::function<void(json::Value&)>& edit) {
+    json::ParseResult p = json::parse(json);
+    EXPECT_TRUE(p.ok) << p.error;
+    edit(p.value);
+    member(*member(p.value, "checksum"), "value")->string = tras::runtime::gainChecksum(p.value);
+    json_inputs.push_back(json::canonical(p.value));
+  };
+  for (const char* key : {"nx", "nu", "ny"})
+    for (double big : {1.9e9, 1e308, -1.0, 9007199254740993.0})
+      forged([&](json::Value& doc) { member(member(doc, "blocks")->array[0], key)->number = big; });
+  for (double ts : {1e-300, 1e300})
+    forged([&](json::Value& doc) { member(*member(doc, "Ts"), "value")->number = ts; });
+  forged([&](json::Value& doc) {
+    auto& rows = member(*member(member(doc, "blocks")->array[0], "K"), "value")->array;
+    rows.resize(100000, rows.front());
+  });
   json_inputs.push_back(json + std::string(1 << 16, '['));                 // deep nesting
   json_inputs.push_back("[" + std::string(1 << 20, '[') + "]");            // 1 MB of nesting
   json_inputs.push_back("{\"a\": \"" + std::string(1 << 20, 'x') + "\"");  // unterminated string
-  for (int i = 0; i < 20; ++i) {
+  for (int i = 0; i < 16; ++i) {
     std::string b = json;
     for (int k = 0; k < 3; ++k) b[r.next() % b.size()] = static_cast<char>(r.next() & 0xff);
     json_inputs.push_back(b);
@@ -138,7 +159,7 @@ TEST(MemoryBound, MutatedGainFilesAreRefusedWithinTheAddressLimit) {
   fs::create_directories(d / "j");
   const Tally tj = runAll(json_inputs, d / "j" / "g.json",
                           "verify " + (d / "j" / "g.json").string(), "gain .json");
-  EXPECT_EQ(tj.accepted, 0);  // every change breaks the checksum or the syntax
+  EXPECT_EQ(tj.accepted, 0);  // every change breaks the content, the checksum or the syntax
   std::printf(
       "  gain .mat: %zu mutations (%d refused, %d accepted); gain .json: %zu (%d refused)\n",
       mat_inputs.size(), tm.refused, tm.accepted, json_inputs.size(), tj.refused);
