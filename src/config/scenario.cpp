@@ -327,14 +327,17 @@ Scenario loadScenario(const std::string& file) {
   if (std::abs(ratio - std::round(ratio)) > 1e-9 * std::max(1.0, ratio))
     root["duration"].fail("expected a whole number of sample times Ts = " + std::to_string(s.Ts) +
                           " s");
-  // Every sample of a run is kept (traces, metrics): ~300 bytes each in a closed loop, per
-  // evaluating thread. 1e7 samples (28 h at 10 ms) need ~3 GB; more is refused up front.
-  if (ratio > 1e7) {
-    char buf[160];
+  // Every sample of a run is kept (traces, metrics, the report's figure data). Measured peak
+  // (issue 18, `simulate --controller` with its report): 0.71 GB at 2e5 samples, 3.45 GB at
+  // 1e6, i.e. ~3.5 kB a sample; a run must fit in 2 GB, so more than 5e5 samples (83 min at
+  // 10 ms) is refused up front (9.9e6 samples were accepted and ended in std::bad_alloc).
+  constexpr double kMaxSamples = 5e5, kBytesPerSample = 3500;
+  if (ratio > kMaxSamples) {
+    char buf[200];
     std::snprintf(buf, sizeof buf,
-                  "duration/Ts = %.4g samples would need about %.3g GB of traces per run; "
-                  "expected at most 1e7 samples (shorten the run or raise Ts)",
-                  ratio, ratio * 300 / 1e9);
+                  "duration/Ts = %.4g samples would need about %.3g GB of traces and report "
+                  "data per run; expected at most 5e5 samples (shorten the run or raise Ts)",
+                  ratio, ratio * kBytesPerSample / 1e9);
     root["duration"].fail(buf);
   }
 

@@ -275,7 +275,9 @@ std::vector<Case> cases() {
                  "complex key"});
   }
   // --- What cannot fit in memory is refused up front with the number needed.
-  for (const char* d : {"1000000", "200000", "1e9"})
+  // 99000 s (9.9e6 samples) and 5001 s were accepted and ended in std::bad_alloc under the
+  // 2 GiB limit (~3.5 kB a sample with the report): at most 5e5 samples.
+  for (const char* d : {"1000000", "200000", "1e9", "99000", "5001"})
     v.push_back({"memory",
                  std::string("duration ") + d,
                  {{"s.yaml", replaced(scenarioText(), "duration: 2\n",
