@@ -9,7 +9,10 @@
 namespace tras::tuners {
 
 HybridTuner::HybridTuner(const Box& box, const Settings& settings, const std::string& local)
-    : Tuner(box, settings.budget), local_(detail::lower(local)), seed_(settings.seed) {
+    : Tuner(box, settings.budget),
+      local_(detail::lower(local)),
+      seed_(settings.seed),
+      constrained_(settings.constrained) {
   if (!NloptTuner::isLocalAlgorithm(local_))
     throw std::invalid_argument("hybrid: unknown local NLopt algorithm '" + local +
                                 "'; valid: neldermead, subplex, bobyqa, cobyla, praxis");
@@ -64,7 +67,7 @@ void HybridTuner::startPolish() {
     no_polish_ = true;
     return;
   }
-  Settings s{left, seed_, local_options_};
+  Settings s{left, seed_, local_options_, constrained_};
   const Best b = best();  // over everything told, i.e. the PSO best
   if (b.found())
     for (std::size_t i = 0; i < b.x.size(); ++i) s.options["x0." + std::to_string(i)] = b.x[i];

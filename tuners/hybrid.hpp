@@ -11,6 +11,11 @@
 //
 // Options: fraction (0.5, in (0, 1]); pso.<option> passed to PSO (see pso.hpp); local.<option>
 // passed to the local tuner (see nlopt_tuner.hpp, except x0, which is set here).
+//
+// Constraints: PSO ranks by Deb's rules; the polish gets Settings::constrained, so hybrid:cobyla
+// hands the violation to NLopt as an inequality constraint; BOBYQA, Subplex, Nelder–Mead and
+// PRAXIS see the cost only, but the tuner's best is still ranked by Deb's rules over every point
+// (an infeasible polish point never replaces a feasible best).
 #include <memory>
 #include <string>
 
@@ -38,6 +43,7 @@ class HybridTuner : public Tuner {
 
   std::string name_, local_;
   std::uint64_t seed_;
+  bool constrained_ = false;  ///< Settings::constrained, handed to the polish
   std::map<std::string, double> local_options_;
   std::unique_ptr<PsoTuner> pso_;
   std::unique_ptr<NloptTuner> polish_;

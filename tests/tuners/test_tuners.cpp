@@ -443,6 +443,24 @@ TEST(Constraints, ConstrainedNloptAlgorithms) {
   }
 }
 
+TEST(Constraints, HybridCobylaPolishSeesTheConstraint) {
+  // The polish gets Settings::constrained: COBYLA then walks along x + y = 1 from the PSO best
+  // and ends at the constrained optimum far tighter than the PSO stage alone (budget 200 + 200).
+  tt::Settings s{400, 4, {{"pso.swarm", 20}}};
+  s.constrained = true;
+  auto hybrid = tt::makeTuner("hybrid:cobyla", cube(2, -2, 2), s);
+  const Trace r = driveConstrained(*hybrid);
+  EXPECT_TRUE(r.best.feasible());
+  EXPECT_NEAR(r.best.cost, 0.5, 1e-6);
+  EXPECT_NEAR(r.best.x[0], 0.5, 1e-3);
+  EXPECT_NEAR(r.best.x[1], 0.5, 1e-3);
+  // The same run unconstrained-polished (BOBYQA sees the cost only) stays feasible by Deb's rules.
+  auto plain = tt::makeTuner("hybrid", cube(2, -2, 2), {400, 4, {{"pso.swarm", 20}}, true});
+  const Trace p = driveConstrained(*plain);
+  EXPECT_TRUE(p.best.feasible());
+  EXPECT_GE(p.best.x[0] + p.best.x[1], 1.0);
+}
+
 TEST(Constraints, InfeasibleEverywhereKeepsTheLeastViolation) {
   auto t = tt::makeTuner("pso", cube(2, -2, 2), {400, 1, {{"swarm", 20}, {"iterations", 20}}});
   while (!t->done()) {
