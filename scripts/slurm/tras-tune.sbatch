@@ -27,5 +27,5 @@ NAME=$(sed -n 's/^name:[[:space:]]*\([^[:space:]#]*\).*/\1/p' "$CAMPAIGN" | head
 
 # TBB uses the cores Slurm gave the task; OpenMPI's mpirun reads the allocation itself
 # (srun --mpi=pmix works as well where Slurm has PMIx).
-mpirun --map-by ppr:1:node --bind-to none \
+mpirun --map-by ppr:1:node --bind-to none --mca odls_base_sigkill_timeout 30 \
   ./build/tras tune "$CAMPAIGN" --run "$RUN_ID" "${RESUME[@]}" --threads 0 --quiet

@@ -67,8 +67,13 @@ int run(const std::string& prefix, const std::string& args, const fs::path& log)
 std::string mpirun(int ranks, const std::string& env = "") {
   setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);  // CI runs as root
   setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  // The kill test: OpenMPI sends the other ranks SIGTERM, then SIGKILL after
+  // odls_base_sigkill_timeout (1 s by default); rank 0 notices SIGTERM only between its own
+  // slices, which on a loaded CI machine can take longer, so the grace is raised for the test
+  // (docs/mpi.md says the same for users). mpirun waits the whole grace before it ends, so
+  // 4 s, not more.
   return env + " " + TRAS_MPIEXEC + " --oversubscribe -n " + std::to_string(ranks) +
-         (env.empty() ? "" : " -x TRAS_MPI_TEST_KILL_AFTER");
+         (env.empty() ? "" : " --mca odls_base_sigkill_timeout 4 -x TRAS_MPI_TEST_KILL_AFTER");
 }
 #define REQUIRE_MPI() (void)0
 #else
