@@ -10,25 +10,21 @@
 
 namespace tras::tuners {
 
-namespace {
-std::string stripped(const std::string& name) {
-  const std::string n = detail::lower(name);
-  return n.rfind("pagmo:", 0) == 0 ? n.substr(6) : n;
-}
-}  // namespace
-
 std::vector<std::string> PagmoMultiTuner::algorithms() {
   return detail::pagmoMultiAlgorithms();
 }
 
 bool PagmoMultiTuner::isAlgorithm(const std::string& name) {
   const auto& a = detail::pagmoMultiAlgorithms();
-  return std::find(a.begin(), a.end(), stripped(name)) != a.end();
+  return std::find(a.begin(), a.end(), detail::pagmoStripped(name)) != a.end();
 }
 
 PagmoMultiTuner::PagmoMultiTuner(const std::string& algorithm, const Box& box,
                                  std::size_t objectives, const Settings& settings)
-    : algorithm_(stripped(algorithm)), box_(box), nobj_(objectives), budget_(settings.budget) {
+    : algorithm_(detail::pagmoStripped(algorithm)),
+      box_(box),
+      nobj_(objectives),
+      budget_(settings.budget) {
   if (!isAlgorithm(algorithm))
     throw std::invalid_argument("unknown multi-objective tuner '" + algorithm +
                                 "'; valid: " + detail::join(algorithms()));

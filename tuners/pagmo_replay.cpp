@@ -272,4 +272,9 @@ std::vector<Point> PagmoReplay::next(const std::vector<Point>& xs,
   return m.run(&xs, &fs, want, m.gen);
 }
 
+std::string pagmoStripped(const std::string& name) {
+  const std::string n = lower(name);
+  return n.rfind("pagmo:", 0) == 0 ? n.substr(6) : n;
+}
+
 }  // namespace tras::tuners::detail

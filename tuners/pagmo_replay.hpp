@@ -56,5 +56,7 @@ class PagmoReplay {
 /// penalty, ordered by the violation); a failed evaluation (non-finite cost or violation)
 /// 2·penalty.
 double pagmoFitness(double cost, double violation, double penalty);
+/// `name` in lower case without a leading "pagmo:" (the tuner names are given either way).
+std::string pagmoStripped(const std::string& name);
 
 }  // namespace tras::tuners::detail

@@ -8,13 +8,6 @@
 
 namespace tras::tuners {
 
-namespace {
-std::string stripped(const std::string& name) {
-  const std::string n = detail::lower(name);
-  return n.rfind("pagmo:", 0) == 0 ? n.substr(6) : n;
-}
-}  // namespace
-
 std::vector<std::string> PagmoTuner::algorithms() {
   std::vector<std::string> v;
   for (const auto& a : detail::pagmoSingleAlgorithms()) v.push_back("pagmo:" + a);
@@ -28,7 +21,7 @@ bool PagmoTuner::isAlgorithm(const std::string& name) {
 }
 
 PagmoTuner::PagmoTuner(const std::string& algorithm, const Box& box, const Settings& settings)
-    : Tuner(box, settings.budget), algorithm_(stripped(algorithm)) {
+    : Tuner(box, settings.budget), algorithm_(detail::pagmoStripped(algorithm)) {
   const auto& a = detail::pagmoSingleAlgorithms();
   if (std::find(a.begin(), a.end(), algorithm_) == a.end())
     throw std::invalid_argument("unknown pagmo algorithm '" + algorithm +
