@@ -13,8 +13,12 @@
 #endif
 
 /// Inlines every call inside a function's body (the closed-loop stepper: steps, derivative and
-/// projection become one straight-line body).
-#if defined(__GNUC__) || defined(__clang__)
+/// projection become one straight-line body). Off under AddressSanitizer (GCC's
+/// __SANITIZE_ADDRESS__): flattening the instrumented loop made engine/evaluate.cpp take ~5 min
+/// to compile in the sanitizer leg, and speed does not matter there; results are the same.
+#if defined(__SANITIZE_ADDRESS__)
+#define TRAS_FLATTEN
+#elif defined(__GNUC__) || defined(__clang__)
 #define TRAS_FLATTEN [[gnu::flatten]]
 #else
 #define TRAS_FLATTEN
