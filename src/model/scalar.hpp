@@ -12,13 +12,9 @@
 #define TRAS_ALWAYS_INLINE inline
 #endif
 
-/// Inlines every call inside a function's body (the closed-loop stepper: steps, derivative and
-/// projection become one straight-line body). Off under AddressSanitizer (GCC's
-/// __SANITIZE_ADDRESS__): flattening the instrumented loop made engine/evaluate.cpp take ~5 min
-/// to compile in the sanitizer leg, and speed does not matter there; results are the same.
-#if defined(__SANITIZE_ADDRESS__)
-#define TRAS_FLATTEN
-#elif defined(__GNUC__) || defined(__clang__)
+/// Inlines every call inside a function's body (the stepper becomes one straight-line body);
+/// off under ASan (evaluate.cpp took ~5 min to compile in the sanitizer leg; same results).
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__SANITIZE_ADDRESS__)
 #define TRAS_FLATTEN [[gnu::flatten]]
 #else
 #define TRAS_FLATTEN
