@@ -134,7 +134,8 @@ void addPlantCommand(CLI::App& app, std::function<int()>& run) {
   c->add_option("--listen", o.listen, "address to serve on (loopback HOST:PORT)")
       ->default_str("127.0.0.1:47800");
   c->add_option("--out", o.out, "output directory (default results/plant/<scenario name>)");
-  c->add_option("--timeout", o.timeout, "stop when no command came for this long [s]")
+  c->add_option("--timeout", o.timeout,
+                "stop when no command came in --timeout/Ts of its own periods in a row [s]")
       ->default_str("0.1");
   c->add_option("--connect-timeout", o.connect_timeout, "wait this long for the rig [s]")
       ->default_str("30");

@@ -145,7 +145,8 @@ void addRigCommand(CLI::App& app, std::function<int()>& run) {
   c->add_option("--plant", o.plant, "the plant's address (loopback HOST:PORT)")
       ->default_str("127.0.0.1:47800");
   c->add_option("--out", o.out, "output directory (default results/rig/<scenario name>)");
-  c->add_option("--timeout", o.timeout, "stop when no measurement came for this long [s]")
+  c->add_option("--timeout", o.timeout,
+                "stop when no measurement came in --timeout/Ts of its own periods in a row [s]")
       ->default_str("0.1");
   c->add_option("--connect-timeout", o.connect_timeout,
                 "wait this long for the plant's first measurement [s]")
