@@ -75,7 +75,21 @@ std::string mpirun(int ranks, const std::string& env = "") {
   return env + " " + TRAS_MPIEXEC + " --oversubscribe -n " + std::to_string(ranks) +
          (env.empty() ? "" : " --mca odls_base_sigkill_timeout 4 -x TRAS_MPI_TEST_KILL_AFTER");
 }
-#define REQUIRE_MPI() (void)0
+/// Whether this machine can launch a 2-rank job at all (`mpirun … -n 2 true`): a container
+/// without the shared memory or network OpenMPI needs fails here, before any tras code runs —
+/// that is the environment, not the workbench, so the tests skip with mpirun's own words.
+const std::string& launchProblem() {
+  static const std::string problem = [] {
+    const fs::path log = workDir() / "probe.log";
+    const std::string cmd = mpirun(2) + " true > '" + log.string() + "' 2>&1";
+    const int st = std::system(cmd.c_str());
+    return st == 0 ? std::string() : "mpirun cannot launch a 2-rank job here: " + slurp(log);
+  }();
+  return problem;
+}
+#define REQUIRE_MPI()                                            \
+  if (!launchProblem().empty()) GTEST_SKIP() << launchProblem(); \
+  (void)0
 #else
 std::string mpirun(int, const std::string& = "") {
   return "";
