@@ -22,7 +22,7 @@ packages=(
   libeigen3-dev libceres-dev libnlopt-cxx-dev libnlopt-dev libsundials-dev libtbb-dev
   liblapack-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libmatio-dev zlib1g-dev
   libgtest-dev libbenchmark-dev gnuplot-nox:gnuplot
-  libpagmo-dev libopenmpi-dev openmpi-bin
+  libpagmo-dev libopenmpi-dev openmpi-bin libxsimd-dev
 )
 # Only the test suite needs these (exported .m/.mat loaded in Octave; the HTML report opened in
 # headless Chromium); the tests skip with a message where they are absent.
