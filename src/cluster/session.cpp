@@ -9,6 +9,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <map>
@@ -31,6 +32,21 @@ constexpr std::uint8_t kOk = 0, kInputError = 2, kInternalError = 1;
 
 std::atomic<bool> g_terminated{false};
 static_assert(std::atomic<bool>::is_always_lock_free);
+/// Set when a worker sent no reply in time: MPI_Finalize would wait for it forever, so the
+/// session aborts the job instead (after the resume command is printed).
+std::atomic<bool> g_hung{false};
+
+/// How long rank 0 waits for a worker's reply after its own slice: TRAS_MPI_REPLY_TIMEOUT
+/// seconds when set (> 0), else max(600 s, 100 × rank 0's own slice time). The slices are equal
+/// in size, so a live worker is late by a factor of its load, not by orders of magnitude.
+std::chrono::duration<double> replyTimeout(std::chrono::duration<double> own) {
+  if (const char* v = std::getenv("TRAS_MPI_REPLY_TIMEOUT")) {
+    char* end = nullptr;
+    const double s = std::strtod(v, &end);
+    if (end != v && s > 0) return std::chrono::duration<double>(s);
+  }
+  return std::max(std::chrono::duration<double>(600.0), 100.0 * own);
+}
 
 extern "C" void onSigterm(int) {
   g_terminated.store(true);
@@ -53,9 +69,12 @@ void check(int rc, const char* what) {
   }
 }
 
+using Clock = std::chrono::steady_clock;
+
 /// Waits for a message without spinning a core (probe, then sleep up to 1 ms); a SIGTERM
-/// (the launcher ending the job) is a RankLost.
-MPI_Status waitFor(int source, int tag, bool watch_term) {
+/// (the launcher ending the job) is a RankLost, and so is `deadline` passing (a hung worker).
+MPI_Status waitFor(int source, int tag, bool watch_term,
+                   Clock::time_point deadline = Clock::time_point::max(), double waited_for = 0) {
   auto pause = std::chrono::microseconds(20);
   for (;;) {
     int flag = 0;
@@ -67,13 +86,24 @@ MPI_Status waitFor(int source, int tag, bool watch_term) {
           "the MPI job is ending (a rank stopped or the launcher was told to end it) "
           "while a batch was out on rank " +
           std::to_string(source));
+    if (Clock::now() > deadline) {
+      g_hung.store(true);
+      char b[160];
+      std::snprintf(b, sizeof b,
+                    "rank %d sent no reply within %.0f s after rank 0 finished its own part of "
+                    "the batch (hung?); the job is aborted",
+                    source, waited_for);
+      throw RankLost(b);
+    }
     std::this_thread::sleep_for(pause);
     pause = std::min(pause * 2, std::chrono::microseconds(1000));
   }
 }
 
-std::vector<char> receive(int source, int tag, bool watch_term) {
-  const MPI_Status st = waitFor(source, tag, watch_term);
+std::vector<char> receive(int source, int tag, bool watch_term,
+                          Clock::time_point deadline = Clock::time_point::max(),
+                          double waited_for = 0) {
+  const MPI_Status st = waitFor(source, tag, watch_term, deadline, waited_for);
   int n = 0;
   check(MPI_Get_count(&st, MPI_BYTE, &n), "get_count");
   std::vector<char> buf(static_cast<std::size_t>(n));
@@ -126,15 +156,20 @@ class Dispatcher {
     std::vector<engine::BatchSlice> slices(R);
     const auto [b0, e0] = engine::slicePart(total, R, 0);
     std::exception_ptr own_error;  // rethrown once the workers' replies are in
+    const Clock::time_point t0 = Clock::now();
     try {
       slices[0] = engine::evaluateSlice(cands, ctx, phase, threads, b0, e0);
     } catch (...) {
       own_error = std::current_exception();
     }
+    const Clock::time_point t1 = Clock::now();
+    const auto wait = replyTimeout(t1 - t0);
+    const auto deadline = t1 + std::chrono::duration_cast<Clock::duration>(wait);
     // Every reply first (a worker's error does not leave another's reply unread), then read.
     std::vector<std::vector<char>> in(R);
     for (std::size_t r = 1; r < R; ++r)
-      if (!out[r].empty()) in[r] = receive(static_cast<int>(r), kTagResult, true);
+      if (!out[r].empty())
+        in[r] = receive(static_cast<int>(r), kTagResult, true, deadline, wait.count());
     check(MPI_Waitall(static_cast<int>(sent.size()), sent.data(), MPI_STATUSES_IGNORE), "waitall");
     if (own_error) std::rethrow_exception(own_error);
     for (std::size_t r = 1; r < R; ++r) {
@@ -229,6 +264,11 @@ Session::Session(int& argc, char**& argv) {
 
 Session::~Session() {
   if (!initialised_) return;
+  if (g_hung.load()) {
+    // A worker that never answers would hold MPI_Finalize (and the job) forever.
+    std::fflush(stdout), std::fflush(stderr);
+    MPI_Abort(MPI_COMM_WORLD, 130);
+  }
   if (rank_ == 0 && size_ > 1) {
     engine::setBatchDispatch({});
     if (!g_terminated.load()) {
@@ -246,11 +286,17 @@ int Session::serve() {
   // batch after the first N arrives.
   const char* hook = std::getenv("TRAS_MPI_TEST_KILL_AFTER");
   const long kill_after = hook && rank_ == size_ - 1 ? std::atol(hook) : -1;
+  // Test hook: the last rank hangs (sleeps forever, alive) when the batch after the first N
+  // arrives: rank 0's reply timeout must end the job.
+  const char* hang = std::getenv("TRAS_MPI_TEST_HANG_AFTER");
+  const long hang_after = hang && rank_ == size_ - 1 ? std::atol(hang) : -1;
   for (long served = 0;; ++served) {
     const std::vector<char> buf = receive(0, kTagJob, false);
     Reader rd(buf.data(), buf.size());
     if (rd.pod<std::uint8_t>() == kStop) return 0;
     if (served == kill_after) std::raise(SIGKILL);
+    if (served == hang_after)
+      for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
     Writer reply;
     try {
       reply = serveJob(rd, contexts);

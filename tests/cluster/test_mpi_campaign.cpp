@@ -1,11 +1,13 @@
 // `mpirun -n R tras tune` on loopback: the journal, best and history of 2 and 3 ranks are the
 // bytes of one process; a worker killed (SIGKILL) under a batch stops the run with a non-zero
 // exit, the journal holding whole batches only and the resume command printed; resuming with
-// another number of ranks ends where one uninterrupted process ends; robust campaigns and
+// another number of ranks ends where one uninterrupted process ends; a worker that hangs (alive,
+// silent) is timed out by rank 0 the same way; robust campaigns and
 // `tras compare` distribute the same way. Skipped in a build without MPI.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -72,8 +74,11 @@ std::string mpirun(int ranks, const std::string& env = "") {
   // slices, which on a loaded CI machine can take longer, so the grace is raised for the test
   // (docs/mpi.md says the same for users). mpirun waits the whole grace before it ends, so
   // 4 s, not more.
+  std::string forward;  // every NAME=value of env exported to the ranks
+  std::istringstream words(env);
+  for (std::string w; words >> w;) forward += " -x " + w.substr(0, w.find('='));
   return env + " " + TRAS_MPIEXEC + " --oversubscribe -n " + std::to_string(ranks) +
-         (env.empty() ? "" : " --mca odls_base_sigkill_timeout 4 -x TRAS_MPI_TEST_KILL_AFTER");
+         (env.empty() ? "" : " --mca odls_base_sigkill_timeout 4" + forward);
 }
 /// Whether this machine can launch a 2-rank job at all (`mpirun … -n 2 true`): a container
 /// without the shared memory or network OpenMPI needs fails here, before any tras code runs —
@@ -156,6 +161,35 @@ TEST(MpiCampaign, KilledWorkerStopsCleanlyAndResumesOnOtherRanks) {
   for (const char* f : kRunFiles)
     EXPECT_EQ(slurp(workDir() / "cut" / "kill" / "k" / f),
               slurp(workDir() / "ref" / "kill" / "k" / f))
+        << f;
+}
+
+TEST(MpiCampaign, HungWorkerIsTimedOutAndTheRunResumes) {
+  REQUIRE_MPI();
+  const fs::path c = campaign("hang");
+  const fs::path log = workDir() / "hang.log";
+  const std::string common = "tune " + c.filename().string() + " --quiet --no-report --run h ";
+  ASSERT_EQ(run("", common + "--out ref", log), 0) << slurp(log);
+  // The last of 3 ranks stops answering (alive) when the third batch arrives; rank 0 waits 3 s.
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = run(mpirun(3, "TRAS_MPI_TEST_HANG_AFTER=2 TRAS_MPI_REPLY_TIMEOUT=3"),
+                     common + "--out cut", log);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string said = slurp(log);
+  EXPECT_NE(rc, 0) << said;
+  EXPECT_LT(took, 60.0) << "the job must end, not wait for the hung rank";
+  EXPECT_NE(said.find("rank 2 sent no reply within 3 s"), std::string::npos) << said;
+  EXPECT_NE(said.find("tras tune hang.yaml --out cut --run h --resume --no-report"),
+            std::string::npos)
+      << said;
+  const std::string cut = slurp(workDir() / "cut" / "hang" / "h" / "journal.jsonl");
+  std::size_t lines = 0;
+  for (char ch : cut) lines += ch == '\n';
+  EXPECT_EQ(lines, 13u) << cut;  // the header and two whole batches of 6
+  ASSERT_EQ(run("", common + "--out cut --resume", log), 0) << slurp(log);
+  for (const char* f : kRunFiles)
+    EXPECT_EQ(slurp(workDir() / "cut" / "hang" / "h" / f),
+              slurp(workDir() / "ref" / "hang" / "h" / f))
         << f;
 }
 
