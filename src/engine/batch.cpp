@@ -5,10 +5,14 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+#include <array>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 
+#include "engine/evaluate_lanes.hpp"
 #include "engine/shared_designs.hpp"
 
 namespace tras::engine {
@@ -31,6 +35,69 @@ std::pair<std::size_t, std::size_t> slicePart(std::size_t total, std::size_t par
   return {begin, begin + q + (r < rem ? 1 : 0)};
 }
 
+namespace {
+
+/// Candidates (local indices) run together on one scenario j: up to laneWidth() of them.
+struct LaneGroup {
+  std::size_t j = 0, first = 0, count = 0;  ///< members: order[first, first + count)
+};
+
+/// The run stage's groups: for each scenario j, the candidates whose run i·S + j lies in
+/// [begin, end) and that have a design, in order, cut every `width`; design failures are
+/// scored here (they need no run).
+std::vector<LaneGroup> laneGroups(const std::vector<std::optional<AnyController>>& ctrl,
+                                  const std::vector<std::string>& failure,
+                                  const CampaignContext& ctx, Phase phase, std::size_t first,
+                                  std::size_t begin, std::size_t end, std::size_t width,
+                                  std::vector<std::size_t>& order, BatchSlice& out) {
+  const std::size_t s = ctx.scenarios.size(), m = ctrl.size();
+  std::vector<LaneGroup> groups;
+  order.clear();
+  for (std::size_t j = 0; j < s; ++j) {
+    LaneGroup g{j, order.size(), 0};
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t k = (first + i) * s + j;
+      if (k < begin || k >= end) continue;
+      if (!ctrl[i]) {
+        out.runs[k - begin] = designFailureScore(ctx.objective, phase, failure[i]);
+        continue;
+      }
+      order.push_back(i);
+      if (++g.count == width) groups.push_back(g), g = {j, order.size(), 0};
+    }
+    if (g.count > 0) groups.push_back(g);
+  }
+  return groups;
+}
+
+/// Runs one group through evaluateLanes and scores each member; a group whose lane run throws
+/// is run again one by one (scoreScenario's rules: the thrown run is that candidate's failure).
+void runGroup(const LaneGroup& g, const std::vector<std::optional<AnyController>>& ctrl,
+              const std::vector<std::size_t>& order, const CampaignContext& ctx, Phase phase,
+              std::size_t first, std::size_t begin, BatchSlice& out) {
+  constexpr std::size_t kMaxLanes = 8;
+  // One set of reusable evaluations per thread (their buffers are allocated once).
+  thread_local std::array<Evaluation, kMaxLanes> ev;
+  std::array<const AnyController*, kMaxLanes> c{};
+  const std::size_t s = ctx.scenarios.size();
+  for (std::size_t q = 0; q < g.count; ++q) c[q] = &*ctrl[order[g.first + q]];
+  const PreparedScenario& p = ctx.scenarios[g.j];
+  bool thrown = false;
+  try {
+    evaluateLanes(p, std::span<const AnyController* const>(c.data(), g.count),
+                  std::span<Evaluation>(ev.data(), g.count));
+  } catch (const std::exception&) {
+    thrown = true;
+  }
+  for (std::size_t q = 0; q < g.count; ++q) {
+    const std::size_t k = (first + order[g.first + q]) * s + g.j;
+    out.runs[k - begin] = thrown ? scoreScenario(p, *c[q], ctx.objective, phase, &ctx.requirements)
+                                 : scoreEvaluation(ev[q], ctx.objective, phase, &ctx.requirements);
+  }
+}
+
+}  // namespace
+
 BatchSlice evaluateSlice(const std::vector<ControllerSpec>& candidates, const CampaignContext& ctx,
                          Phase phase, int threads, std::size_t begin, std::size_t end) {
   const std::size_t s = ctx.scenarios.size();
@@ -44,6 +111,8 @@ BatchSlice evaluateSlice(const std::vector<ControllerSpec>& candidates, const Ca
   std::vector<std::string> failure(m);
   std::vector<RequirementScore> loops(m);
   out.runs.resize(end - begin);
+  const std::size_t width = static_cast<std::size_t>(std::clamp(laneWidth(), 1, 8));
+  std::vector<std::size_t> order;
   // More threads than cores only makes TBB warn; the result is the same for any count.
   const int cores = tbb::info::default_concurrency();
   tbb::task_arena arena(threads > 0 && threads < cores ? threads : cores);
@@ -55,13 +124,14 @@ BatchSlice evaluateSlice(const std::vector<ControllerSpec>& candidates, const Ca
         ctrl[i] =
             designCandidate(candidates[first + i], ctx, phase, &failure[i], &loops[i], &shared);
     });
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end), [&](const auto& r) {
-      for (std::size_t k = r.begin(); k != r.end(); ++k) {
-        const std::size_t i = k / s - first, j = k % s;
-        out.runs[k - begin] = ctrl[i] ? scoreScenario(ctx.scenarios[j], *ctrl[i], ctx.objective,
-                                                      phase, &ctx.requirements)
-                                      : designFailureScore(ctx.objective, phase, failure[i]);
-      }
+    // Runs: groups of candidates on one scenario through the lanes, groups over the threads.
+    // Each run's result goes to its own slot and equals its one-by-one evaluation, so neither
+    // the grouping nor the threads change a bit.
+    const std::vector<LaneGroup> groups =
+        laneGroups(ctrl, failure, ctx, phase, first, begin, end, width, order, out);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, groups.size(), 1), [&](const auto& r) {
+      for (std::size_t g = r.begin(); g != r.end(); ++g)
+        runGroup(groups[g], ctrl, order, ctx, phase, first, begin, out);
     });
   });
   out.loops.assign(loops.begin() + static_cast<std::ptrdiff_t>(owned - first), loops.end());

@@ -5,7 +5,9 @@
 // Two stages, each a tbb::parallel_for over flat indices inside a tbb::task_arena with the
 // requested thread count: the designs (one per candidate; a plane every candidate shares, the
 // fixed plane of a decoupled phase, once per batch: engine/shared_designs.hpp), then the runs
-// (candidate i, scenario j at index i·S + j). Every result is written to its own slot and every
+// (candidate i, scenario j at index i·S + j), in groups of up to laneWidth() candidates on one
+// scenario through engine::evaluateLanes (SIMD lanes; a lane equals the one-by-one run bit for
+// bit), the groups spread over the threads. Every result is written to its own slot and every
 // evaluation is a pure function of its inputs, so the outcome is bit-identical for any thread count
 // and equal to a serial scoreCandidate() loop. A slice [begin, end) of the runs is the same
 // computation on a part of the indices: slices evaluated anywhere and assembled in index order

@@ -187,14 +187,25 @@ std::optional<AnyController> designCandidate(const ControllerSpec& c, const Camp
   });
 }
 
-ScenarioScore scoreScenario(const PreparedScenario& s, const AnyController& controller,
-                            const config::Objective& o, Phase phase, const RequirementSet* req) {
+namespace {
+/// A run that threw: the failure penalty on the phase's plane(s), the step requirements
+/// uncheckable.
+void thrownRun(ScenarioScore& r, const char* what, const config::Objective& o, Phase phase,
+               const RequirementSet* req) {
+  r.status = CandidateStatus::RunFailed;
+  r.failure = what;
+  r.cost = planesScored(phase) * 2.0 * o.failure_penalty;
+  if (req && stepRequirements(*req)) r.requirements = uncheckable(stepOnly(*req));
+}
+void finiteCost(ScenarioScore& r, const config::Objective& o, Phase phase) {
+  if (!std::isfinite(r.cost)) r.cost = planesScored(phase) * 2.0 * o.failure_penalty;
+}
+}  // namespace
+
+ScenarioScore scoreEvaluation(const Evaluation& ev, const config::Objective& o, Phase phase,
+                              const RequirementSet* req) {
   ScenarioScore r;
   try {
-    // One reusable evaluation per thread: its trace buffers are allocated once per thread,
-    // not per candidate (values do not depend on the reuse).
-    thread_local Evaluation ev;
-    evaluate(s, controller, ev);
     r.horizontal = summary(ev.horizontal);
     r.vertical = summary(ev.vertical);
     if (ev.failed) {
@@ -214,13 +225,31 @@ ScenarioScore scoreScenario(const PreparedScenario& s, const AnyController& cont
       }
     }
   } catch (const std::exception& e) {
-    r.status = CandidateStatus::RunFailed;
-    r.failure = e.what();
-    r.cost = planesScored(phase) * 2.0 * o.failure_penalty;
-    if (req && stepRequirements(*req)) r.requirements = uncheckable(stepOnly(*req));
+    thrownRun(r, e.what(), o, phase, req);
   }
-  if (!std::isfinite(r.cost)) r.cost = planesScored(phase) * 2.0 * o.failure_penalty;
+  finiteCost(r, o, phase);
   return r;
+}
+
+ScenarioScore runFailureScore(const config::Objective& o, Phase phase, const RequirementSet* req,
+                              const char* what) {
+  ScenarioScore r;
+  thrownRun(r, what, o, phase, req);
+  finiteCost(r, o, phase);
+  return r;
+}
+
+ScenarioScore scoreScenario(const PreparedScenario& s, const AnyController& controller,
+                            const config::Objective& o, Phase phase, const RequirementSet* req) {
+  // One reusable evaluation per thread: its trace buffers are allocated once per thread,
+  // not per candidate (values do not depend on the reuse).
+  thread_local Evaluation ev;
+  try {
+    evaluate(s, controller, ev);
+  } catch (const std::exception& e) {
+    return runFailureScore(o, phase, req, e.what());
+  }
+  return scoreEvaluation(ev, o, phase, req);
 }
 
 ScenarioScore designFailureScore(const config::Objective& o, Phase phase,

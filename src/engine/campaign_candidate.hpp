@@ -100,6 +100,14 @@ std::optional<AnyController> designCandidate(const ControllerSpec& c, const Camp
 ScenarioScore scoreScenario(const PreparedScenario& s, const AnyController& controller,
                             const config::Objective& o, Phase phase,
                             const RequirementSet* req = nullptr);
+/// The scoring half of scoreScenario: the cost and step requirements of a finished evaluation
+/// (engine::evaluate or evaluateLanes), with scoreScenario's failure rules.
+ScenarioScore scoreEvaluation(const Evaluation& ev, const config::Objective& o, Phase phase,
+                              const RequirementSet* req = nullptr);
+/// A run that threw `what` (scoreScenario's catch): the failure penalty, requirements
+/// uncheckable.
+ScenarioScore runFailureScore(const config::Objective& o, Phase phase, const RequirementSet* req,
+                              const char* what);
 /// A design failure scored on every scenario.
 ScenarioScore designFailureScore(const config::Objective& o, Phase phase,
                                  const std::string& failure);
