@@ -3,7 +3,11 @@
 // open-loop reference loop of tras_bench_sim (target: simulation part <= 2x that loop).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "config/controller_file.hpp"
 #include "config/scenario.hpp"
@@ -11,6 +15,8 @@
 #include "engine/campaign.hpp"
 #include "engine/controller.hpp"
 #include "engine/evaluate.hpp"
+#include "engine/evaluate_lanes.hpp"
+#include "engine/shared_designs.hpp"
 
 #include "tests/util/counting_new.hpp"
 
@@ -79,34 +85,100 @@ void BM_ClosedLoopSimulation(benchmark::State& st) {
 }
 BENCHMARK(BM_ClosedLoopSimulation)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);  // full, lean
 // The campaign's batch evaluator on the default campaign (paper.yaml: the 12 s tuning step),
-// one PSO-sized batch of 50 horizontal-phase candidates spread over the search box, on 1 and
-// 2 threads: evaluations per second and, from the two rows, the parallel efficiency.
-void BM_BatchEvaluation(benchmark::State& st) {
-  static const config::CampaignFile c =
-      engine::loadCampaign(kSrc + "/scenarios/campaigns/paper.yaml");
-  static const engine::CampaignContext ctx = engine::prepareContext(c);
-  const std::vector<std::size_t> params{0, 1};  // horizontal.Q11, horizontal.R (log10)
-  const std::vector<config::SearchParameter> ps{c.search[params[0]], c.search[params[1]]};
-  const engine::ControllerSpec base = engine::controllerSpec(c.base);
+// one PSO-sized batch of 50 horizontal-phase candidates spread over the search box.
+struct PaperBatch {
+  config::CampaignFile c = engine::loadCampaign(kSrc + "/scenarios/campaigns/paper.yaml");
+  engine::CampaignContext ctx = engine::prepareContext(c);
   std::vector<engine::ControllerSpec> batch;
-  for (int i = 0; i < 50; ++i) {
-    const double u = (i % 10) / 9.0, v = (i / 10) / 4.0;
-    const double q = std::pow(10.0, std::log10(c.search[0].lower) +
-                                        u * std::log10(c.search[0].upper / c.search[0].lower));
-    const double r = std::pow(10.0, std::log10(c.search[1].lower) +
-                                        v * std::log10(c.search[1].upper / c.search[1].lower));
-    const std::vector<double> values{q, r};
-    batch.push_back(engine::applyParameters(base, ps, values));
+  PaperBatch() {
+    const std::vector<config::SearchParameter> ps{c.search[0], c.search[1]};  // horizontal Q11, R
+    const engine::ControllerSpec base = engine::controllerSpec(c.base);
+    for (int i = 0; i < 50; ++i) {
+      const double u = (i % 10) / 9.0, v = (i / 10) / 4.0;
+      const double q = std::pow(10.0, std::log10(c.search[0].lower) +
+                                          u * std::log10(c.search[0].upper / c.search[0].lower));
+      const double r = std::pow(10.0, std::log10(c.search[1].lower) +
+                                          v * std::log10(c.search[1].upper / c.search[1].lower));
+      const std::vector<double> values{q, r};
+      batch.push_back(engine::applyParameters(base, ps, values));
+    }
   }
+};
+PaperBatch& paperBatch() {
+  static PaperBatch b;
+  return b;
+}
+
+// The batch through engine::evaluateBatch (designs, then the runs in groups of laneWidth()
+// candidates on engine::evaluateLanes) on 1 and 2 threads: evaluations per second and, from
+// the two rows, the parallel efficiency; lane_width = the width used (TRAS_LANES overrides).
+void BM_BatchEvaluation(benchmark::State& st) {
+  PaperBatch& b = paperBatch();
   for (auto _ : st) {
-    auto scores =
-        engine::evaluateBatch(batch, ctx, engine::Phase::Horizontal, static_cast<int>(st.range(0)));
+    auto scores = engine::evaluateBatch(b.batch, b.ctx, engine::Phase::Horizontal,
+                                        static_cast<int>(st.range(0)));
     benchmark::DoNotOptimize(scores.data());
   }
   st.counters["evals_per_s"] =
       benchmark::Counter(50.0 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["lane_width"] = engine::laneWidth();
 }
 BENCHMARK(BM_BatchEvaluation)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same batch the way the engine did it before lanes, on one thread: design each candidate
+// (the fixed plane shared), then one scoreScenario (one evaluate()) per run. Against
+// BM_BatchEvaluation/1 in the same run: the lanes' gain per core, design included.
+void BM_BatchOneByOne(benchmark::State& st) {
+  PaperBatch& b = paperBatch();
+  for (auto _ : st) {
+    const engine::SharedDesigns shared(b.batch);
+    double sum = 0;
+    for (const auto& cand : b.batch) {
+      std::string failure;
+      engine::RequirementScore loops;
+      const auto ctrl = engine::designCandidate(cand, b.ctx, engine::Phase::Horizontal, &failure,
+                                                &loops, &shared);
+      for (const auto& p : b.ctx.scenarios)
+        sum += ctrl ? engine::scoreScenario(p, *ctrl, b.ctx.objective, engine::Phase::Horizontal,
+                                            &b.ctx.requirements)
+                          .cost
+                    : 0;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  st.counters["evals_per_s"] =
+      benchmark::Counter(50.0 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BatchOneByOne)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The run stage alone (controllers designed once, outside the loop): the 50 runs through
+// evaluateLanes in groups of laneWidth(), and one evaluate() each (range 1: lanes, 0: one by
+// one); runs per second of CPU on one thread.
+void BM_BatchRuns(benchmark::State& st) {
+  PaperBatch& b = paperBatch();
+  const engine::SharedDesigns shared(b.batch);
+  std::vector<engine::AnyController> ctrl;
+  for (const auto& cand : b.batch) ctrl.push_back(*engine::designCandidate(cand, nullptr, &shared));
+  std::vector<const engine::AnyController*> ptr;
+  for (const auto& c : ctrl) ptr.push_back(&c);
+  const std::size_t w = st.range(0) ? static_cast<std::size_t>(engine::laneWidth()) : 1;
+  std::vector<engine::Evaluation> ev(w);
+  const engine::PreparedScenario& p = b.ctx.scenarios[0];
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < ptr.size(); i += w) {
+      const std::size_t n = std::min(w, ptr.size() - i);
+      if (st.range(0))
+        engine::evaluateLanes(p, std::span(ptr).subspan(i, n), std::span(ev).first(n));
+      else
+        engine::evaluate(p, *ptr[i], ev[0]);
+    }
+    benchmark::DoNotOptimize(ev[0].horizontal.iae);
+  }
+  st.counters["runs_per_s"] =
+      benchmark::Counter(50.0 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["lane_width"] = static_cast<double>(w);
+}
+BENCHMARK(BM_BatchRuns)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();
