@@ -152,8 +152,8 @@ void BM_BatchOneByOne(benchmark::State& st) {
 BENCHMARK(BM_BatchOneByOne)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The run stage alone (controllers designed once, outside the loop): the 50 runs through
-// evaluateLanes in groups of laneWidth(), and one evaluate() each (range 1: lanes, 0: one by
-// one); runs per second of CPU on one thread.
+// evaluateLanes in groups of W = range(0) (1: one evaluate() each; a width this CPU does not
+// run: one by one); runs per second on one thread, the lanes' gain per core against W = 1.
 void BM_BatchRuns(benchmark::State& st) {
   PaperBatch& b = paperBatch();
   const engine::SharedDesigns shared(b.batch);
@@ -161,24 +161,21 @@ void BM_BatchRuns(benchmark::State& st) {
   for (const auto& cand : b.batch) ctrl.push_back(*engine::designCandidate(cand, nullptr, &shared));
   std::vector<const engine::AnyController*> ptr;
   for (const auto& c : ctrl) ptr.push_back(&c);
-  const std::size_t w = st.range(0) ? static_cast<std::size_t>(engine::laneWidth()) : 1;
-  std::vector<engine::Evaluation> ev(w);
+  const int w = static_cast<int>(st.range(0));
+  std::vector<engine::Evaluation> ev(static_cast<std::size_t>(w));
   const engine::PreparedScenario& p = b.ctx.scenarios[0];
   for (auto _ : st) {
-    for (std::size_t i = 0; i < ptr.size(); i += w) {
-      const std::size_t n = std::min(w, ptr.size() - i);
-      if (st.range(0))
-        engine::evaluateLanes(p, std::span(ptr).subspan(i, n), std::span(ev).first(n));
-      else
-        engine::evaluate(p, *ptr[i], ev[0]);
+    for (std::size_t i = 0; i < ptr.size(); i += ev.size()) {
+      const std::size_t n = std::min(ev.size(), ptr.size() - i);
+      engine::evaluateLanes(p, std::span(ptr).subspan(i, n), std::span(ev).first(n), w);
     }
     benchmark::DoNotOptimize(ev[0].horizontal.iae);
   }
   st.counters["runs_per_s"] =
       benchmark::Counter(50.0 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
-  st.counters["lane_width"] = static_cast<double>(w);
+  st.counters["lanes_run"] = engine::laneWidthRuns(w) ? 1 : 0;
 }
-BENCHMARK(BM_BatchRuns)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BatchRuns)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -1,7 +1,10 @@
 #pragma once
-// Several candidates on one prepared scenario at once (SIMD lanes where supported).
-// STUB in branch `batch` (contract 3 of issue 15): one by one through evaluate(); helper `lanes`
-// owns this file and replaces it with the lane engine (same signatures, same results).
+// STUB in branch `batch` (helper `lanes` owns this file; its version replaces this one at the
+// merge: same declarations): evaluateLanes runs evaluate() one by one.
+// Evaluations of several controllers on one prepared scenario in SIMD lanes (src/lanes): W
+// decoupled-DILQRC candidates in lockstep, lane i bit for bit the one-lane evaluate().
+// Falls back to evaluate() one by one for full traces, CVODE, coupled DILQRC, CCPIDC, an
+// invalid controller and where the CPU runs no lane width.
 #include <span>
 
 #include "engine/evaluate.hpp"
@@ -13,8 +16,15 @@ namespace tras::engine {
 /// failed/failure/penalty), bit for bit; SIMD lanes where supported, else one by one.
 void evaluateLanes(const PreparedScenario& p, std::span<const AnyController* const> c,
                    std::span<Evaluation> ev);
+/// The same with a given lane width (1, 2, 4 or 8; one that does not run here: one by one).
+void evaluateLanes(const PreparedScenario& p, std::span<const AnyController* const> c,
+                   std::span<Evaluation> ev, int width);
+
 /// The lane width evaluateLanes uses in this process (1, 2, 4 or 8; TRAS_LANES=N in the
-/// environment overrides the run-time choice, for tests and benchmarks).
+/// environment overrides the run-time choice, for tests and benchmarks; a width this CPU does
+/// not run is replaced by the widest that does).
 int laneWidth();
+/// Whether width w (1, 2, 4, 8) runs in lanes on this CPU and build (1: always).
+bool laneWidthRuns(int w);
 
 }  // namespace tras::engine
