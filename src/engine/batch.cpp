@@ -70,11 +70,20 @@ std::vector<LaneGroup> laneGroups(const std::vector<std::optional<AnyController>
   return groups;
 }
 
+/// The lane width for a group of n of the process's `widest`: the narrowest width that runs here
+/// and holds n (a short last group of a scenario does not pay for empty lanes); 1 for one.
+int groupWidth(std::size_t n, int widest) {
+  if (n <= 1) return 1;
+  for (int w : {2, 4, 8})
+    if (w < widest && static_cast<std::size_t>(w) >= n && laneWidthRuns(w)) return w;
+  return widest;
+}
+
 /// Runs one group through evaluateLanes and scores each member; a group whose lane run throws
 /// is run again one by one (scoreScenario's rules: the thrown run is that candidate's failure).
 void runGroup(const LaneGroup& g, const std::vector<std::optional<AnyController>>& ctrl,
               const std::vector<std::size_t>& order, const CampaignContext& ctx, Phase phase,
-              std::size_t first, std::size_t begin, BatchSlice& out) {
+              std::size_t first, std::size_t begin, int widest, BatchSlice& out) {
   constexpr std::size_t kMaxLanes = 8;
   // One set of reusable evaluations per thread (their buffers are allocated once).
   thread_local std::array<Evaluation, kMaxLanes> ev;
@@ -85,7 +94,7 @@ void runGroup(const LaneGroup& g, const std::vector<std::optional<AnyController>
   bool thrown = false;
   try {
     evaluateLanes(p, std::span<const AnyController* const>(c.data(), g.count),
-                  std::span<Evaluation>(ev.data(), g.count));
+                  std::span<Evaluation>(ev.data(), g.count), groupWidth(g.count, widest));
   } catch (const std::exception&) {
     thrown = true;
   }
@@ -131,7 +140,7 @@ BatchSlice evaluateSlice(const std::vector<ControllerSpec>& candidates, const Ca
         laneGroups(ctrl, failure, ctx, phase, first, begin, end, width, order, out);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, groups.size(), 1), [&](const auto& r) {
       for (std::size_t g = r.begin(); g != r.end(); ++g)
-        runGroup(groups[g], ctrl, order, ctx, phase, first, begin, out);
+        runGroup(groups[g], ctrl, order, ctx, phase, first, begin, static_cast<int>(width), out);
     });
   });
   out.loops.assign(loops.begin() + static_cast<std::ptrdiff_t>(owned - first), loops.end());
