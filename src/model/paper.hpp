@@ -7,6 +7,7 @@
 
 #include "model/characteristic.hpp"
 #include "model/limits.hpp"
+#include "model/trig.hpp"
 #include "model/types.hpp"
 
 namespace tras::model {
@@ -55,8 +56,6 @@ class PaperModel {
   /// The constant ratios (k_h / J_h, ...) are computed once in the constructor, the same values.
   State<T> derivative(const State<T>& x, const Input<T>& u) const {
     using std::abs;
-    using std::cos;
-    using std::sin;
     const T w_h = x[kRotorH] / p_.I_h;  // D1/D2: the polynomials take the speed x/I
     const T w_v = x[kRotorV] / p_.I_v;
     const auto ch = p_.tail.both(w_h), cv = p_.main.both(w_v);
@@ -68,9 +67,10 @@ class PaperModel {
     dx[kRotorH] = u[0] - ch.control;
     dx[kAlphaV] = x[kMomentumV] / p_.J_v;
     // D4/D4b: restoring gravity -(A1-B1) cos x4 - g C1 sin x4; D5: no spurious k_v on a2.
+    T sa, ca;
+    sinCos(x[kAlphaV], sa, ca);
     dx[kMomentumV] = p_.l_m * cv.thrust - kv_Jv_ * x[kMomentumV] -
-                     a2_Jv_ * x[kMomentumV] * abs(w_v) - A1_B1_ * cos(x[kAlphaV]) -
-                     gC1_ * sin(x[kAlphaV]);
+                     a2_Jv_ * x[kMomentumV] * abs(w_v) - A1_B1_ * ca - gC1_ * sa;
     dx[kRotorV] = u[1] - cv.control;
     gate(x, dx);
     return dx;
