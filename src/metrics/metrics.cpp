@@ -5,22 +5,33 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <type_traits>
 
 namespace tras::metrics {
 namespace {
 
+// Everything below runs on Signals (spans) and StridedSignals (strided columns) alike: V is the
+// signal view (std::span<const double> or Strided), S the signals struct, with the same
+// operations in the same order on both (the same bits).
+
+/// The view type of a signals struct.
+template <class S>
+using View = std::remove_cvref_t<decltype(S::t)>;
+
 /// The checked signals and the window's sample range [ka, kb).
+template <class V>
 struct Prepared {
   std::string failure;  ///< Empty when the signals are usable.
   double ts = 0.0;
   double eps = 0.0;  ///< Time tolerance for window and step boundaries.
   std::size_t ka = 0, kb = 0;
-  std::span<const double> u, us;  ///< Control signals (empty, or full length).
+  V u, us;  ///< Control signals (empty, or full length).
 };
 
 /// All of x[a, b) finite. A reduction without an early exit (the usual case is all finite, and
 /// the compiler can vectorise it).
-bool finiteRange(std::span<const double> x, std::size_t a, std::size_t b) {
+template <class V>
+bool finiteRange(const V& x, std::size_t a, std::size_t b) {
   constexpr double kMax = std::numeric_limits<double>::max();
   bool ok = true;
   for (std::size_t k = a; k < b; ++k) ok &= std::abs(x[k]) <= kMax;  // false for NaN and +-inf
@@ -28,7 +39,8 @@ bool finiteRange(std::span<const double> x, std::size_t a, std::size_t b) {
 }
 
 /// First index k ≥ from with t_k ≥ time − eps.
-std::size_t indexAt(std::span<const double> t, double time, double eps, std::size_t from = 0) {
+template <class V>
+std::size_t indexAt(const V& t, double time, double eps, std::size_t from = 0) {
   std::size_t k = from;
   while (k < t.size() && t[k] < time - eps) ++k;
   return k;
@@ -36,9 +48,11 @@ std::size_t indexAt(std::span<const double> t, double time, double eps, std::siz
 
 /// The checks below, in this order (the first that fails is reported): sizes, two samples, a
 /// finite time, an increasing time, a uniform time, a window bound that is not NaN, two samples
-/// in the window, finite samples in the window. The time checks share one pass.
-Prepared prepare(const Signals& s, const Window& w) {
-  Prepared p;
+/// in the window, finite samples in the window (unless check_samples = false: compute() checks
+/// them in its pass over the window). The time checks share one pass.
+template <class S>
+Prepared<View<S>> prepare(const S& s, const Window& w, bool check_samples = true) {
+  Prepared<View<S>> p;
   const std::size_t n = s.t.size();
   if (s.r.size() != n || s.y.size() != n) {
     p.failure = "t, r and y differ in length";
@@ -87,6 +101,7 @@ Prepared prepare(const Signals& s, const Window& w) {
     p.failure = "fewer than two samples in the window";
     return p;
   }
+  if (!check_samples) return p;
   bool window_finite = finiteRange(s.r, p.ka, p.kb) && finiteRange(s.y, p.ka, p.kb);
   if (window_finite && !p.u.empty())
     window_finite = finiteRange(p.u, p.ka, p.kb) && finiteRange(p.us, p.ka, p.kb);
@@ -108,12 +123,14 @@ std::string checkOptions(const Options& o) {
   return {};
 }
 
-bool isJump(std::span<const double> r, std::size_t k, double tol) {
+template <class V>
+bool isJump(const V& r, std::size_t k, double tol) {
   return k >= 1 && std::abs(r[k] - r[k - 1]) > tol;  // false for NaN
 }
 
 /// Time at which the line through samples k−1 and k reaches level L (x_{k−1} short of L).
-double crossing(std::span<const double> t, std::span<const double> x, std::size_t k, double L) {
+template <class V, class X>
+double crossing(const V& t, const X& x, std::size_t k, double L) {
   const double dx = x[k] - x[k - 1];
   if (dx == 0.0) return t[k];
   const double f = std::clamp((L - x[k - 1]) / dx, 0.0, 1.0);
@@ -122,8 +139,9 @@ double crossing(std::span<const double> t, std::span<const double> x, std::size_
 
 /// Entry into the band |x − centre| ≤ band for good over [k0, k1): time of entry (−1 if never
 /// out of band), or NaN if the last sample is out of band.
-double entryTime(std::span<const double> t, std::span<const double> x, double centre, double band,
-                 std::size_t k0, std::size_t k1) {
+template <class V, class X>
+double entryTime(const V& t, const X& x, double centre, double band, std::size_t k0,
+                 std::size_t k1) {
   std::size_t k = k1;
   while (k > k0 && std::abs(x[k - 1] - centre) <= band) --k;
   if (k == k0) return -1.0;  // never out of band
@@ -133,26 +151,59 @@ double entryTime(std::span<const double> t, std::span<const double> x, double ce
   return crossing(t, x, k, edge);
 }
 
-void integrals(const Signals& s, const Prepared& p, const Options& o, PlaneMetrics& m) {
+/// What the pass over the window finds besides the integrals: all samples finite, and (if asked)
+/// the first jump k0 of r with a finite r before it and the next jump k1 after it (kb: none).
+struct Scan {
+  bool finite = true;
+  std::size_t k0 = 0, k1 = 0;
+};
+
+/// The integrals over the window, in one pass that also checks the samples' finiteness and finds
+/// the jumps of r (the same sums in the same order as the definitions in the header; the values
+/// are only used when every sample is finite).
+template <class S>
+Scan integrals(const S& s, const Prepared<View<S>>& p, const Options& o, PlaneMetrics& m,
+               bool find_jumps) {
+  constexpr double kMax = std::numeric_limits<double>::max();
   const double ta = s.t[p.ka];
   m.samples = p.kb - p.ka;
-  // One pass; each sum accumulates in sample order, as the definitions in the header.
+  Scan sc;
+  sc.k0 = sc.k1 = p.kb;
+  bool finite = true;
+  // Each sum accumulates in sample order. The jump search stops at the second jump.
+  const auto jumps = [&](std::size_t k) {
+    if (!find_jumps || sc.k1 != p.kb || !isJump(s.r, k, o.edge_tol)) return;
+    if (sc.k0 == p.kb) {
+      if (std::isfinite(s.r[k - 1])) sc.k0 = k;
+    } else {
+      sc.k1 = k;
+    }
+  };
   double iae = 0.0, ise = 0.0, itae = 0.0;
   if (p.u.empty()) {
     for (std::size_t k = p.ka; k < p.kb; ++k) {
       const double e = s.r[k] - s.y[k];
+      finite &= std::abs(s.r[k]) <= kMax;  // false for NaN and +-inf
+      finite &= std::abs(s.y[k]) <= kMax;
+      jumps(k);
       iae += std::abs(e);
       ise += e * e;
       itae += (s.t[k] - ta) * std::abs(e);
     }
     m.iae = iae * p.ts, m.ise = ise * p.ts, m.itae = itae * p.ts;
-    return;
+    sc.finite = finite;
+    return sc;
   }
-  const std::span<const double> c = o.control == Control::Saturated ? p.us : p.u;
+  const View<S>& c = o.control == Control::Saturated ? p.us : p.u;
   double iac = 0.0, tv = 0.0, u_max = 0.0, u_sat_max = 0.0;
   std::size_t saturated = 0;
   for (std::size_t k = p.ka; k < p.kb; ++k) {
     const double e = s.r[k] - s.y[k];
+    finite &= std::abs(s.r[k]) <= kMax;
+    finite &= std::abs(s.y[k]) <= kMax;
+    finite &= std::abs(p.u[k]) <= kMax;
+    finite &= std::abs(p.us[k]) <= kMax;
+    jumps(k);
     iae += std::abs(e);
     ise += e * e;
     itae += (s.t[k] - ta) * std::abs(e);
@@ -165,12 +216,15 @@ void integrals(const Signals& s, const Prepared& p, const Options& o, PlaneMetri
   m.iae = iae * p.ts, m.ise = ise * p.ts, m.itae = itae * p.ts;
   m.iac = iac * p.ts, m.tv = tv, m.u_max = u_max, m.u_sat_max = u_sat_max;
   m.sat_fraction = static_cast<double>(saturated) / static_cast<double>(m.samples);
+  sc.finite = finite;
+  return sc;
 }
 
 /// Step-response fields over the step range [k0, k1) (k1 − k0 ≥ 1).
-void stepResponse(const Signals& s, const Prepared& p, const Options& o, std::size_t k0,
+template <class S>
+void stepResponse(const S& s, const Prepared<View<S>>& p, const Options& o, std::size_t k0,
                   std::size_t k1, PlaneMetrics& m) {
-  const std::span<const double> t = s.t, y = s.y;
+  const View<S>&t = s.t, &y = s.y;
   const std::size_t n = k1 - k0;
   const std::size_t tail = std::clamp<std::size_t>(
       static_cast<std::size_t>(std::lround(o.tail_fraction * static_cast<double>(n))), 1, n);
@@ -240,20 +294,20 @@ PlaneMetrics failed(std::string why) {
   return m;
 }
 
-}  // namespace
-
-PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
-                     const std::optional<StepSpec>& step) {
+template <class S>
+PlaneMetrics computeOn(const S& s, const Options& o, const Window& w,
+                       const std::optional<StepSpec>& step) {
   if (std::string why = checkOptions(o); !why.empty()) return failed(why);
-  const Prepared p = prepare(s, w);
+  const Prepared<View<S>> p = prepare(s, w, /*check_samples=*/false);
   if (!p.failure.empty()) return failed(p.failure);
+  PlaneMetrics m;
+  const Scan sc = integrals(s, p, o, m, /*find_jumps=*/!step);
+  if (!sc.finite) return failed("non-finite sample (NaN or Inf) in the window");
   if (step &&
       !(std::isfinite(step->t0) && std::isfinite(step->y_init) && std::isfinite(step->amplitude))) {
     return failed("non-finite step specification");
   }
-  PlaneMetrics m;
   m.valid = true;
-  integrals(s, p, o, m);
 
   std::size_t k0 = p.kb, k1 = p.kb;
   if (step) {
@@ -266,12 +320,7 @@ PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
     m.y_init = step->y_init;
     m.y_ref = step->y_init + step->amplitude;
   } else {
-    for (std::size_t k = p.ka; k < p.kb; ++k) {
-      if (isJump(s.r, k, o.edge_tol) && std::isfinite(s.r[k - 1])) {
-        k0 = k;
-        break;
-      }
-    }
+    k0 = sc.k0;  // the first jump with a finite r before it
     const bool found = k0 < p.kb;
     if (found) {
       m.y_init = o.y_init_from_output ? s.y[k0] : s.r[k0 - 1];
@@ -283,14 +332,25 @@ PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
       m.has_step = true;
       m.t0 = s.t[k0];
       m.y_ref = s.r[k0];
-      // The step range ends at the next jump. A pending step has none: the scan above found
-      // no jump after ka (r is finite in the window, so none was skipped there).
-      k1 = found ? k0 + 1 : p.kb;
-      while (k1 < p.kb && !isJump(s.r, k1, o.edge_tol)) ++k1;
+      // The step range ends at the next jump. A pending step has none: the scan found no jump
+      // after ka (r is finite in the window, so none was skipped there).
+      k1 = found ? sc.k1 : p.kb;
     }
   }
   if (m.has_step) stepResponse(s, p, o, k0, k1, m);
   return m;
+}
+
+}  // namespace
+
+PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
+                     const std::optional<StepSpec>& step) {
+  return computeOn(s, o, w, step);
+}
+
+PlaneMetrics compute(const StridedSignals& s, const Options& o, const Window& w,
+                     const std::optional<StepSpec>& step) {
+  return computeOn(s, o, w, step);
 }
 
 std::vector<Edge> splitEdges(std::span<const double> t, std::span<const double> r, double tol) {
@@ -331,7 +391,7 @@ EdgeMetrics edgeMetrics(const Signals& s, const Options& o, const Window& w) {
     out.mean.failure = out.worst.failure = out.total.failure;
     return out;
   }
-  const Prepared p = prepare(s, w);
+  const Prepared<std::span<const double>> p = prepare(s, w);
   // Segment boundaries: the window's start if it opens on a pending step, then every edge.
   std::vector<double> starts;
   if (!isJump(s.r, p.ka, o.edge_tol) && std::abs(s.r[p.ka] - s.y[p.ka]) > o.edge_tol) {
@@ -384,7 +444,7 @@ DisturbanceMetrics disturbanceMetrics(const Signals& s, double t_d, double band_
     d.failure = d.integrals.failure;
     return d;
   }
-  const Prepared p = prepare(s, win);
+  const Prepared<std::span<const double>> p = prepare(s, win);
   std::vector<double> e(s.t.size(), 0.0);
   std::size_t kp = p.ka;
   for (std::size_t k = p.ka; k < p.kb; ++k) {
@@ -397,7 +457,7 @@ DisturbanceMetrics disturbanceMetrics(const Signals& s, double t_d, double band_
   d.band = o.settling_band * (band_reference > 0.0 ? band_reference : d.peak_deviation);
   d.duration = s.t[p.kb - 1] + p.ts - t_d;
   d.recovery_time = d.duration;
-  const double entry = entryTime(s.t, e, 0.0, d.band, p.ka, p.kb);
+  const double entry = entryTime(s.t, std::span<const double>(e), 0.0, d.band, p.ka, p.kb);
   if (entry < 0.0) {
     d.recovered = true;
     d.recovery_time = 0.0;

@@ -14,6 +14,9 @@ namespace tras::model {
 
 /// |x| up to which the reduction is exact (|k| < 2^17 multiples of pi/2, 33-bit constant parts).
 inline constexpr double kSinCosMax = 1.0e5;
+/// |x| up to which the double overload skips the reduction (k = 0 below pi/4): a shorter
+/// dependency chain, the same bits as the reduced path (tests/model/test_trig.cpp).
+inline constexpr double kSinCosSmall = 0.785;
 
 /// select(m, a, b) = m ? a : b for plain scalars (SIMD lane types bring their own, found by ADL).
 template <class T>
@@ -24,21 +27,9 @@ TRAS_ALWAYS_INLINE T select(bool m, const T& a, const T& b) {  // clang-format o
 }
 
 namespace detail {
-/// The reduced-range core, valid for |x| <= kSinCosMax (not checked here).
+/// sin and cos of r + cc for |r| <= pi/4 (+ rounding) and |cc| tiny against r (or 0).
 template <class T>
-TRAS_ALWAYS_INLINE void sinCosReduced(const T& x, T& s, T& c) {
-  using std::abs;
-  constexpr double kTwoOverPi = 0.6366197723675814;
-  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: (v + kRound) - kRound rounds v
-  constexpr double kP1 = 1.5707963267341256;     // pi/2 = kP1 + kP2 + kP3; kP1, kP2: 33 bits
-  constexpr double kP2 = 6.077100506303966e-11;
-  constexpr double kP3 = 2.0222662487959506e-21;
-  const T k = (x * kTwoOverPi + kRound) - kRound;  // nearest multiple of pi/2
-  // x - k pi/2 = r + cc to ~2^-100 relative: k kP1 and k kP2 are exact products, x - k kP1 is
-  // exact, (t1 - r) - p2 the exact rounding error of r; |r| <= pi/4 (+ rounding), |cc| small.
-  const T t1 = x - k * kP1, p2 = k * kP2;
-  const T r = t1 - p2;
-  const T cc = ((t1 - r) - p2) - k * kP3;
+TRAS_ALWAYS_INLINE void sinCosPoly(const T& r, const T& cc, T& sr, T& cr) {
   const T z = r * r, z2 = z * z, z4 = z2 * z2;
   // sin r = r + r z (S1 + S2 z + ... + S8 z^7), cos r = 1 - z/2 + z^2 (C2 + C3 z + ... + C9 z^7),
   // the Taylor coefficients (+-1/n!; truncation < 2e-19 relative on [-pi/4, pi/4]) evaluated by
@@ -54,8 +45,27 @@ TRAS_ALWAYS_INLINE void sinCosReduced(const T& x, T& s, T& c) {
   // sin(r + cc) = sin r + cc cos r, cos(r + cc) = cos r - cc sin r to first order in cc (with
   // cos r ~ h, sin r ~ r there); h = 1 - z/2 and its exact rounding error (1 - h) - z/2.
   const T h = 1.0 - 0.5 * z;
-  const T sr = r + ((r * z) * ps + cc * h);
-  const T cr = h + (((1.0 - h) - 0.5 * z) + (z2 * pc - cc * r));
+  sr = r + ((r * z) * ps + cc * h);
+  cr = h + (((1.0 - h) - 0.5 * z) + (z2 * pc - cc * r));
+}
+
+/// The reduced-range core, valid for |x| <= kSinCosMax (not checked here).
+template <class T>
+TRAS_ALWAYS_INLINE void sinCosReduced(const T& x, T& s, T& c) {
+  using std::abs;
+  constexpr double kTwoOverPi = 0.6366197723675814;
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: (v + kRound) - kRound rounds v
+  constexpr double kP1 = 1.5707963267341256;     // pi/2 = kP1 + kP2 + kP3; kP1, kP2: 33 bits
+  constexpr double kP2 = 6.077100506303966e-11;
+  constexpr double kP3 = 2.0222662487959506e-21;
+  const T k = (x * kTwoOverPi + kRound) - kRound;  // nearest multiple of pi/2
+  // x - k pi/2 = r + cc to ~2^-100 relative: k kP1 and k kP2 are exact products, x - k kP1 is
+  // exact, (t1 - r) - p2 the exact rounding error of r; |r| <= pi/4 (+ rounding), |cc| small.
+  const T t1 = x - k * kP1, p2 = k * kP2;
+  const T r = t1 - p2;
+  const T cc = ((t1 - r) - p2) - k * kP3;
+  T sr, cr;
+  sinCosPoly(r, cc, sr, cr);
   // Quadrant q = k mod 4 from m = k - 4 round(k / 4), m in {-2, -1, 0, 1, 2} (ties either way).
   const T m = k - 4.0 * ((k * 0.25 + kRound) - kRound);
   const T a = abs(m);
@@ -73,6 +83,10 @@ TRAS_ALWAYS_INLINE void sinCosReduced(const T& x, T& s, T& c) {
 /// (tests/model/test_trig.cpp states the measured maximum; sin(-0) gives +0), libm beyond and
 /// for NaN/Inf.
 TRAS_ALWAYS_INLINE void sinCos(double x, double& s, double& c) {
+  if (std::abs(x) <= kSinCosSmall) {  // k = 0: r = x and cc = +0 exactly, the same bits as below
+    detail::sinCosPoly(x, 0.0, s, c);
+    return;
+  }
   if (!(std::abs(x) <= kSinCosMax)) {
     s = std::sin(x), c = std::cos(x);
     return;

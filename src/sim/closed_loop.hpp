@@ -112,8 +112,8 @@ TRAS_FLATTEN void runClosedLoop(const Model& m, Stepper& stepper, Controller& ct
   }
   model::State<double> x = x0;
   unsigned flags = m.project(x);
+  model::Output<double> y = m.output(x);
   for (std::size_t k = 0; k < n; ++k) {
-    const model::Output<double> y = m.output(x);
     const Pair seen{y[0] + in.d_out[k][0], y[1] + in.d_out[k][1]};
     model::Output<double> ym;
     ym[0] = detail::quantise(seen[0] + in.noise[k][0], o.angle_quantum);
@@ -146,19 +146,18 @@ TRAS_FLATTEN void runClosedLoop(const Model& m, Stepper& stepper, Controller& ct
         if (flags & (1u << b)) ++tr.samples_at_limit[b];
     if (k + 1 == n) break;
     flags = stepper.advance(x, up, o.Ts);
-    const double tk = static_cast<double>(k + 1) * o.Ts;
-    const char* why = nullptr;
-    if (!detail::allFinite(x))
-      why = "state became non-finite";
-    else if (o.fail_at_end_stop && (flags & model::kStopH))
-      why = "azimuth reached its end stop";
-    else if (o.fail_at_end_stop && (flags & model::kStopV))
-      why = "pitch reached its end stop";
-    else if (std::abs(m.rotorSpeedH(x)) > o.max_rotor_rpm ||
-             std::abs(m.rotorSpeedV(x)) > o.max_rotor_rpm)
-      why = "rotor overspeed";
-    if (why) {
-      detail::fail(tr, why, tk);
+    // The next sample's outputs and the rotor speeds side by side, before any trace write (the
+    // same divisions, computed once where a model's speeds are its outputs').
+    y = m.output(x);
+    const double w_h = m.rotorSpeedH(x), w_v = m.rotorSpeedV(x);
+    const bool stop = o.fail_at_end_stop && (flags & (model::kStopH | model::kStopV));
+    if (!detail::allFinite(x) || stop || std::abs(w_h) > o.max_rotor_rpm ||
+        std::abs(w_v) > o.max_rotor_rpm) [[unlikely]] {
+      const char* why = !detail::allFinite(x)             ? "state became non-finite"
+                        : stop && (flags & model::kStopH) ? "azimuth reached its end stop"
+                        : stop                            ? "pitch reached its end stop"
+                                                          : "rotor overspeed";
+      detail::fail(tr, why, static_cast<double>(k + 1) * o.Ts);
       break;
     }
   }

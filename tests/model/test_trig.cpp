@@ -6,6 +6,7 @@
 //   |x| < 1e-8:           sin x == x, cos x == 1 exactly (the correctly rounded values)
 //   x = +0, -0:           sin == +0 (also for -0: the sign of zero is not kept), cos == 1
 //   sin(-x) == -sin(x), cos(-x) == cos(x) bit for bit (every operation is sign-symmetric)
+//   |x| <= kSinCosSmall (no reduction): bit for bit detail::sinCosReduced (what lanes run)
 //   |x| > kSinCosMax, NaN, +-Inf: bit for bit std::sin / std::cos (the libm fallback)
 //   AutoDiff scalars: the generic overload, value and derivative bit for bit libm's
 #include <gtest/gtest.h>
@@ -23,6 +24,7 @@
 #include "model/trig.hpp"
 
 using tras::model::kSinCosMax;
+using tras::model::kSinCosSmall;
 using tras::model::sinCos;
 
 namespace {
@@ -123,6 +125,21 @@ TEST(SinCos, OddSineEvenCosineBitForBit) {
     sinCos(-x, sm, cm);
     ASSERT_EQ(bits(sm), bits(-sp)) << x;
     ASSERT_EQ(bits(cm), bits(cp)) << x;
+  }
+}
+
+TEST(SinCos, UnreducedPathGivesTheReducedPathsBits) {
+  // The double overload skips the reduction for |x| <= kSinCosSmall; SIMD lanes always reduce.
+  std::mt19937_64 g(11);
+  std::uniform_real_distribution<double> d(-0.9, 0.9);
+  std::vector<double> xs = {0.0, -0.0, kSinCosSmall, -kSinCosSmall, 5e-324, -1e-300};
+  for (int i = 0; i < 100000; ++i) xs.push_back(i % 4 == 0 ? d(g) * 1e-4 : d(g));
+  for (double x : xs) {
+    double s = 0, c = 0, sr = 0, cr = 0;
+    sinCos(x, s, c);
+    tras::model::detail::sinCosReduced(x, sr, cr);
+    ASSERT_EQ(bits(s), bits(sr)) << x;
+    ASSERT_EQ(bits(c), bits(cr)) << x;
   }
 }
 
