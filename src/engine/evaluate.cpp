@@ -67,19 +67,16 @@ void checkSampleTime(const config::Scenario& s, double controller_Ts,
 }
 
 namespace {
-/// One plane's metrics on the trace in place: column j of its pairs (rows of two doubles).
-metrics::PlaneMetrics planeMetrics(const sim::ClosedLoopTrace& tr, int j,
-                                   const metrics::Options& o) {
-  static_assert(sizeof(sim::Pair) == 2 * sizeof(double) &&
-                sizeof(model::Input<double>) == 2 * sizeof(double));
+metrics::PlaneMetrics planeMetrics(const sim::ClosedLoopTrace& tr, int j, const metrics::Options& o,
+                                   std::array<std::vector<double>, 4>& buf) {
   const std::size_t n = tr.t.size();
-  const auto column = [&](const auto& v) {
-    return metrics::Strided{v.empty() ? nullptr : &v[0][0] + j, n, 2};
-  };
-  return metrics::compute(
-      metrics::StridedSignals{metrics::Strided{tr.t.data(), n, 1}, column(tr.r), column(tr.y_seen),
-                              column(tr.u), column(tr.u_sat)},
-      o);
+  for (auto& b : buf) b.resize(n);
+  auto &r = buf[0], &y = buf[1], &u = buf[2], &us = buf[3];
+  for (std::size_t k = 0; k < n; ++k) {
+    r[k] = tr.r[k][j], y[k] = tr.y_seen[k][j];
+    u[k] = tr.u[k][j], us[k] = tr.u_sat[k][j];
+  }
+  return metrics::compute(metrics::Signals{tr.t, r, y, u, us}, o);
 }
 }  // namespace
 
@@ -130,8 +127,8 @@ void evaluate(const PreparedScenario& p, const AnyController& controller, Evalua
 }
 
 void measure(const PreparedScenario& p, Evaluation& ev) {
-  ev.horizontal = planeMetrics(ev.trace, 0, p.metric_options);
-  ev.vertical = planeMetrics(ev.trace, 1, p.metric_options);
+  ev.horizontal = planeMetrics(ev.trace, 0, p.metric_options, ev.scratch);
+  ev.vertical = planeMetrics(ev.trace, 1, p.metric_options, ev.scratch);
   ev.failed = ev.trace.failed;
   ev.failure = ev.trace.failure;
   ev.penalty =

@@ -20,7 +20,8 @@ struct Evaluation {
   metrics::PlaneMetrics horizontal, vertical;  ///< on the run (truncated when failed)
   bool failed = false;
   std::string failure;
-  double penalty = 0;  ///< 0 when the run completed
+  double penalty = 0;                          ///< 0 when the run completed
+  std::array<std::vector<double>, 4> scratch;  ///< per-plane signal buffers of the metrics
 };
 
 /// Runs the scenario's closed loop with a fresh copy of `controller` (its state starts reset).
@@ -41,7 +42,7 @@ Evaluation evaluate(const PreparedScenario& p, const AnyController& controller);
 /// evaluations after a thread's first allocate (almost) nothing. Same values as above.
 void evaluate(const PreparedScenario& p, const AnyController& controller, Evaluation& ev);
 /// The second half of evaluate(): ev's metrics, failed, failure and penalty from ev.trace (a
-/// run of p's closed loop; the metrics read the trace in place, no copies).
+/// run of p's closed loop).
 void measure(const PreparedScenario& p, Evaluation& ev);
 /// Convenience: prepare + evaluate.
 Evaluation evaluate(const config::Scenario& s, const AnyController& controller,

@@ -5,33 +5,22 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
-#include <type_traits>
 
 namespace tras::metrics {
 namespace {
 
-// Everything below runs on Signals (spans) and StridedSignals (strided columns) alike: V is the
-// signal view (std::span<const double> or Strided), S the signals struct, with the same
-// operations in the same order on both (the same bits).
-
-/// The view type of a signals struct.
-template <class S>
-using View = std::remove_cvref_t<decltype(S::t)>;
-
 /// The checked signals and the window's sample range [ka, kb).
-template <class V>
 struct Prepared {
   std::string failure;  ///< Empty when the signals are usable.
   double ts = 0.0;
   double eps = 0.0;  ///< Time tolerance for window and step boundaries.
   std::size_t ka = 0, kb = 0;
-  V u, us;  ///< Control signals (empty, or full length).
+  std::span<const double> u, us;  ///< Control signals (empty, or full length).
 };
 
 /// All of x[a, b) finite. A reduction without an early exit (the usual case is all finite, and
 /// the compiler can vectorise it).
-template <class V>
-bool finiteRange(const V& x, std::size_t a, std::size_t b) {
+bool finiteRange(std::span<const double> x, std::size_t a, std::size_t b) {
   constexpr double kMax = std::numeric_limits<double>::max();
   bool ok = true;
   for (std::size_t k = a; k < b; ++k) ok &= std::abs(x[k]) <= kMax;  // false for NaN and +-inf
@@ -39,8 +28,7 @@ bool finiteRange(const V& x, std::size_t a, std::size_t b) {
 }
 
 /// First index k ≥ from with t_k ≥ time − eps.
-template <class V>
-std::size_t indexAt(const V& t, double time, double eps, std::size_t from = 0) {
+std::size_t indexAt(std::span<const double> t, double time, double eps, std::size_t from = 0) {
   std::size_t k = from;
   while (k < t.size() && t[k] < time - eps) ++k;
   return k;
@@ -50,9 +38,8 @@ std::size_t indexAt(const V& t, double time, double eps, std::size_t from = 0) {
 /// finite time, an increasing time, a uniform time, a window bound that is not NaN, two samples
 /// in the window, finite samples in the window (unless check_samples = false: compute() checks
 /// them in its pass over the window). The time checks share one pass.
-template <class S>
-Prepared<View<S>> prepare(const S& s, const Window& w, bool check_samples = true) {
-  Prepared<View<S>> p;
+Prepared prepare(const Signals& s, const Window& w, bool check_samples = true) {
+  Prepared p;
   const std::size_t n = s.t.size();
   if (s.r.size() != n || s.y.size() != n) {
     p.failure = "t, r and y differ in length";
@@ -123,14 +110,12 @@ std::string checkOptions(const Options& o) {
   return {};
 }
 
-template <class V>
-bool isJump(const V& r, std::size_t k, double tol) {
+bool isJump(std::span<const double> r, std::size_t k, double tol) {
   return k >= 1 && std::abs(r[k] - r[k - 1]) > tol;  // false for NaN
 }
 
 /// Time at which the line through samples k−1 and k reaches level L (x_{k−1} short of L).
-template <class V, class X>
-double crossing(const V& t, const X& x, std::size_t k, double L) {
+double crossing(std::span<const double> t, std::span<const double> x, std::size_t k, double L) {
   const double dx = x[k] - x[k - 1];
   if (dx == 0.0) return t[k];
   const double f = std::clamp((L - x[k - 1]) / dx, 0.0, 1.0);
@@ -139,9 +124,8 @@ double crossing(const V& t, const X& x, std::size_t k, double L) {
 
 /// Entry into the band |x − centre| ≤ band for good over [k0, k1): time of entry (−1 if never
 /// out of band), or NaN if the last sample is out of band.
-template <class V, class X>
-double entryTime(const V& t, const X& x, double centre, double band, std::size_t k0,
-                 std::size_t k1) {
+double entryTime(std::span<const double> t, std::span<const double> x, double centre, double band,
+                 std::size_t k0, std::size_t k1) {
   std::size_t k = k1;
   while (k > k0 && std::abs(x[k - 1] - centre) <= band) --k;
   if (k == k0) return -1.0;  // never out of band
@@ -161,8 +145,7 @@ struct Scan {
 /// The integrals over the window, in one pass that also checks the samples' finiteness and finds
 /// the jumps of r (the same sums in the same order as the definitions in the header; the values
 /// are only used when every sample is finite).
-template <class S>
-Scan integrals(const S& s, const Prepared<View<S>>& p, const Options& o, PlaneMetrics& m,
+Scan integrals(const Signals& s, const Prepared& p, const Options& o, PlaneMetrics& m,
                bool find_jumps) {
   constexpr double kMax = std::numeric_limits<double>::max();
   const double ta = s.t[p.ka];
@@ -194,7 +177,7 @@ Scan integrals(const S& s, const Prepared<View<S>>& p, const Options& o, PlaneMe
     sc.finite = finite;
     return sc;
   }
-  const View<S>& c = o.control == Control::Saturated ? p.us : p.u;
+  const std::span<const double> c = o.control == Control::Saturated ? p.us : p.u;
   double iac = 0.0, tv = 0.0, u_max = 0.0, u_sat_max = 0.0;
   std::size_t saturated = 0;
   for (std::size_t k = p.ka; k < p.kb; ++k) {
@@ -221,10 +204,9 @@ Scan integrals(const S& s, const Prepared<View<S>>& p, const Options& o, PlaneMe
 }
 
 /// Step-response fields over the step range [k0, k1) (k1 − k0 ≥ 1).
-template <class S>
-void stepResponse(const S& s, const Prepared<View<S>>& p, const Options& o, std::size_t k0,
+void stepResponse(const Signals& s, const Prepared& p, const Options& o, std::size_t k0,
                   std::size_t k1, PlaneMetrics& m) {
-  const View<S>&t = s.t, &y = s.y;
+  const std::span<const double> t = s.t, y = s.y;
   const std::size_t n = k1 - k0;
   const std::size_t tail = std::clamp<std::size_t>(
       static_cast<std::size_t>(std::lround(o.tail_fraction * static_cast<double>(n))), 1, n);
@@ -294,11 +276,12 @@ PlaneMetrics failed(std::string why) {
   return m;
 }
 
-template <class S>
-PlaneMetrics computeOn(const S& s, const Options& o, const Window& w,
-                       const std::optional<StepSpec>& step) {
+}  // namespace
+
+PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
+                     const std::optional<StepSpec>& step) {
   if (std::string why = checkOptions(o); !why.empty()) return failed(why);
-  const Prepared<View<S>> p = prepare(s, w, /*check_samples=*/false);
+  const Prepared p = prepare(s, w, /*check_samples=*/false);
   if (!p.failure.empty()) return failed(p.failure);
   PlaneMetrics m;
   const Scan sc = integrals(s, p, o, m, /*find_jumps=*/!step);
@@ -341,18 +324,6 @@ PlaneMetrics computeOn(const S& s, const Options& o, const Window& w,
   return m;
 }
 
-}  // namespace
-
-PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
-                     const std::optional<StepSpec>& step) {
-  return computeOn(s, o, w, step);
-}
-
-PlaneMetrics compute(const StridedSignals& s, const Options& o, const Window& w,
-                     const std::optional<StepSpec>& step) {
-  return computeOn(s, o, w, step);
-}
-
 std::vector<Edge> splitEdges(std::span<const double> t, std::span<const double> r, double tol) {
   std::vector<Edge> edges;
   const std::size_t n = std::min(t.size(), r.size());
@@ -391,7 +362,7 @@ EdgeMetrics edgeMetrics(const Signals& s, const Options& o, const Window& w) {
     out.mean.failure = out.worst.failure = out.total.failure;
     return out;
   }
-  const Prepared<std::span<const double>> p = prepare(s, w);
+  const Prepared p = prepare(s, w);
   // Segment boundaries: the window's start if it opens on a pending step, then every edge.
   std::vector<double> starts;
   if (!isJump(s.r, p.ka, o.edge_tol) && std::abs(s.r[p.ka] - s.y[p.ka]) > o.edge_tol) {
@@ -444,7 +415,7 @@ DisturbanceMetrics disturbanceMetrics(const Signals& s, double t_d, double band_
     d.failure = d.integrals.failure;
     return d;
   }
-  const Prepared<std::span<const double>> p = prepare(s, win);
+  const Prepared p = prepare(s, win);
   std::vector<double> e(s.t.size(), 0.0);
   std::size_t kp = p.ka;
   for (std::size_t k = p.ka; k < p.kb; ++k) {
@@ -457,7 +428,7 @@ DisturbanceMetrics disturbanceMetrics(const Signals& s, double t_d, double band_
   d.band = o.settling_band * (band_reference > 0.0 ? band_reference : d.peak_deviation);
   d.duration = s.t[p.kb - 1] + p.ts - t_d;
   d.recovery_time = d.duration;
-  const double entry = entryTime(s.t, std::span<const double>(e), 0.0, d.band, p.ka, p.kb);
+  const double entry = entryTime(s.t, e, 0.0, d.band, p.ka, p.kb);
   if (entry < 0.0) {
     d.recovered = true;
     d.recovery_time = 0.0;

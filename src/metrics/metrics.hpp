@@ -68,20 +68,6 @@ struct Signals {
   std::span<const double> t, r, y, u, u_sat;
 };
 
-/// One signal read with a stride: p[0], p[stride], ..., size() values; one column of an array of
-/// rows of `stride` contiguous doubles (the closed-loop trace's pairs), or a plain array.
-struct Strided {
-  const double* p = nullptr;
-  std::size_t n = 0, stride = 1;
-  double operator[](std::size_t k) const { return p[k * stride]; }
-  std::size_t size() const { return n; }
-  bool empty() const { return n == 0; }
-};
-/// Signals as strided columns, with the same rules as Signals.
-struct StridedSignals {
-  Strided t, r, y, u, u_sat;
-};
-
 /// [t_begin, t_end); the default is the whole record.
 struct Window {
   double t_begin = -std::numeric_limits<double>::infinity();
@@ -133,9 +119,6 @@ struct PlaneMetrics {
 
 /// Step and integral metrics over a window; the step is detected from r unless given.
 PlaneMetrics compute(const Signals& s, const Options& o = {}, const Window& w = {},
-                     const std::optional<StepSpec>& step = std::nullopt);
-/// The same on strided columns (no copies of a trace's pairs): the same values, bit for bit.
-PlaneMetrics compute(const StridedSignals& s, const Options& o = {}, const Window& w = {},
                      const std::optional<StepSpec>& step = std::nullopt);
 
 /// One jump of a piecewise-constant reference: sample index, time, levels before and after.

@@ -2,15 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <functional>
 #include <limits>
 #include <numbers>
-#include <optional>
-#include <string>
 #include <vector>
 
 #include "metrics/metrics.hpp"
@@ -319,88 +314,22 @@ TEST(Validity, NanRejectedWithFlag) {
   EXPECT_EQ(em.edges.size(), 1u);
 }
 
-/// Every field of two metrics, bit for bit.
-void expectSameBits(const PlaneMetrics& a, const PlaneMetrics& b, const std::string& what) {
-  EXPECT_EQ(a.valid, b.valid) << what;
-  EXPECT_EQ(a.failure, b.failure) << what;
-  EXPECT_EQ(a.has_step, b.has_step) << what;
-  EXPECT_EQ(a.risen, b.risen) << what;
-  EXPECT_EQ(a.settled, b.settled) << what;
-  EXPECT_EQ(a.samples, b.samples) << what;
-  const double PlaneMetrics::*fields[] = {&PlaneMetrics::t0,
-                                          &PlaneMetrics::y_init,
-                                          &PlaneMetrics::y_ref,
-                                          &PlaneMetrics::y_final,
-                                          &PlaneMetrics::duration,
-                                          &PlaneMetrics::rise_time,
-                                          &PlaneMetrics::settling_time,
-                                          &PlaneMetrics::overshoot,
-                                          &PlaneMetrics::undershoot,
-                                          &PlaneMetrics::peak,
-                                          &PlaneMetrics::peak_time,
-                                          &PlaneMetrics::steady_state_error,
-                                          &PlaneMetrics::iae,
-                                          &PlaneMetrics::ise,
-                                          &PlaneMetrics::itae,
-                                          &PlaneMetrics::iac,
-                                          &PlaneMetrics::tv,
-                                          &PlaneMetrics::u_max,
-                                          &PlaneMetrics::u_sat_max,
-                                          &PlaneMetrics::sat_fraction};
-  for (auto f : fields) {
-    std::uint64_t x, y;
-    std::memcpy(&x, &(a.*f), sizeof x);
-    std::memcpy(&y, &(b.*f), sizeof y);
-    EXPECT_EQ(x, y) << what << ": " << a.*f << " vs " << b.*f;
-  }
-}
-
-TEST(Strided, ColumnsOfPairsGiveTheSameBitsAsSpans) {
-  // Two planes interleaved as the closed-loop trace stores them ([k][j]), against plain copies:
-  // steps, a second jump, saturation, windows, a given step, and a NaN (invalid).
-  const std::size_t n = 1501;
-  Record a(
-      n, [](double t) { return t < 2.0 ? 0.3 : (t < 9.0 ? 1.1 : -0.4); },
-      [](double t) { return 1.1 * (1.0 - std::exp(-t / 0.7)) + 0.05 * std::sin(3.0 * t); });
-  Record b(
-      n, [](double) { return 0.8; }, [](double t) { return 0.8 * (1.0 - std::exp(-t / 1.3)); });
-  for (Record* rec : {&a, &b})
-    for (std::size_t k = 0; k < n; ++k) {
-      rec->u.push_back(2.5 * std::cos(0.01 * static_cast<double>(k) + (rec == &a ? 0 : 1)));
-      rec->us.push_back(std::clamp(rec->u.back(), -1.0, 1.0));
-    }
-  const auto check = [&](const std::string& what, const Options& o, const Window& w,
-                         const std::optional<StepSpec>& step) {
-    std::vector<std::array<double, 2>> r(n), y(n), u(n), us(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      r[k] = {a.r[k], b.r[k]}, y[k] = {a.y[k], b.y[k]};
-      u[k] = {a.u[k], b.u[k]}, us[k] = {a.us[k], b.us[k]};
-    }
-    for (int j = 0; j < 2; ++j) {
-      const auto col = [&](const std::vector<std::array<double, 2>>& v) {
-        return tras::metrics::Strided{v.data()->data() + j, n, 2};
-      };
-      const tras::metrics::StridedSignals st{{a.t.data(), n, 1}, col(r), col(y), col(u), col(us)};
-      const Record& rec = j == 0 ? a : b;
-      expectSameBits(tras::metrics::compute(st, o, w, step),
-                     tras::metrics::compute(rec.sig(), o, w, step),
-                     what + " plane " + std::to_string(j));
-    }
-  };
-  Options unsat;
-  unsat.control = Control::Unsaturated;
-  Options measured;
-  measured.settling = Settling::MeasuredFinal;
-  check("default", {}, {}, std::nullopt);
-  check("unsaturated", unsat, {}, std::nullopt);
-  check("measured final", measured, {}, std::nullopt);
-  check("window", {}, Window{1.0, 7.5}, std::nullopt);
-  check("given step", {}, {}, StepSpec{2.0, 0.3, 0.8});
-  a.y[700] = std::numeric_limits<double>::quiet_NaN();
-  check("NaN", {}, {}, std::nullopt);
-  const PlaneMetrics bad = tras::metrics::compute(a.sig());
+TEST(Validity, NonFiniteSampleNamedAndStepRangeEndsAtTheNextJump) {
+  // The one pass over the window: a NaN anywhere in it is reported; outside it, it is not. The
+  // first jump (t = 1) opens the step, the second (t = 3) ends its range.
+  Record rec(
+      501, [](double t) { return t < 1.0 - 1e-9 ? 0.0 : (t < 3.0 - 1e-9 ? 1.0 : 0.5); },
+      [](double t) { return std::clamp(t - 1.0, 0.0, 1.0); });
+  const PlaneMetrics m = tras::metrics::compute(rec.sig());
+  ASSERT_TRUE(m.valid) << m.failure;
+  EXPECT_NEAR(m.t0, 1.0, 1e-12);
+  EXPECT_NEAR(m.duration, 2.0, 1e-9);  // [1, 3)
+  rec.y[450] = std::numeric_limits<double>::quiet_NaN();
+  const PlaneMetrics bad = tras::metrics::compute(rec.sig());
   EXPECT_FALSE(bad.valid);
   EXPECT_EQ(bad.failure, "non-finite sample (NaN or Inf) in the window");
+  EXPECT_EQ(bad.iae, 0.0);
+  EXPECT_TRUE(tras::metrics::compute(rec.sig(), {}, Window{0.0, 4.0}).valid);
 }
 
 }  // namespace
