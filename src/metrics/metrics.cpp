@@ -235,10 +235,13 @@ void stepResponse(const Signals& s, const Prepared& p, const Options& o, std::si
   // Peak, overshoot, undershoot.
   std::size_t kp = k0;
   double over = 0.0, under = 0.0;
+  const double y_init = m.y_init, y_final = m.y_final;
+  double best = sg * (y[k0] - y_init);  // sg (y[kp] - y_init), kept rather than recomputed
   for (std::size_t k = k0; k < k1; ++k) {
-    if (sg * (y[k] - m.y_init) > sg * (y[kp] - m.y_init)) kp = k;
-    over = std::max(over, sg * (y[k] - m.y_final));
-    under = std::max(under, -sg * (y[k] - m.y_init));
+    const double v = sg * (y[k] - y_init);
+    if (v > best) kp = k, best = v;
+    over = std::max(over, sg * (y[k] - y_final));
+    under = std::max(under, -sg * (y[k] - y_init));
   }
   m.peak = y[kp];
   m.peak_time = t[kp] - m.t0;
