@@ -123,11 +123,16 @@ void evaluate(const PreparedScenario& p, const AnyController& controller, Evalua
             controller);
       },
       s.model.model);
+  measure(p, ev);
+}
+
+void measure(const PreparedScenario& p, Evaluation& ev) {
   ev.horizontal = planeMetrics(ev.trace, 0, p.metric_options, ev.scratch);
   ev.vertical = planeMetrics(ev.trace, 1, p.metric_options, ev.scratch);
   ev.failed = ev.trace.failed;
   ev.failure = ev.trace.failure;
-  ev.penalty = ev.failed ? kFailurePenalty * (2.0 - ev.trace.fail_time / s.duration) : 0.0;
+  ev.penalty =
+      ev.failed ? kFailurePenalty * (2.0 - ev.trace.fail_time / p.scenario->duration) : 0.0;
 }
 
 }  // namespace tras::engine

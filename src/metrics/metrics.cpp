@@ -36,8 +36,9 @@ std::size_t indexAt(std::span<const double> t, double time, double eps, std::siz
 
 /// The checks below, in this order (the first that fails is reported): sizes, two samples, a
 /// finite time, an increasing time, a uniform time, a window bound that is not NaN, two samples
-/// in the window, finite samples in the window. The time checks share one pass.
-Prepared prepare(const Signals& s, const Window& w) {
+/// in the window, finite samples in the window (unless check_samples = false: compute() checks
+/// them in its pass over the window). The time checks share one pass.
+Prepared prepare(const Signals& s, const Window& w, bool check_samples = true) {
   Prepared p;
   const std::size_t n = s.t.size();
   if (s.r.size() != n || s.y.size() != n) {
@@ -87,6 +88,7 @@ Prepared prepare(const Signals& s, const Window& w) {
     p.failure = "fewer than two samples in the window";
     return p;
   }
+  if (!check_samples) return p;
   bool window_finite = finiteRange(s.r, p.ka, p.kb) && finiteRange(s.y, p.ka, p.kb);
   if (window_finite && !p.u.empty())
     window_finite = finiteRange(p.u, p.ka, p.kb) && finiteRange(p.us, p.ka, p.kb);
@@ -133,26 +135,58 @@ double entryTime(std::span<const double> t, std::span<const double> x, double ce
   return crossing(t, x, k, edge);
 }
 
-void integrals(const Signals& s, const Prepared& p, const Options& o, PlaneMetrics& m) {
+/// What the pass over the window finds besides the integrals: all samples finite, and (if asked)
+/// the first jump k0 of r with a finite r before it and the next jump k1 after it (kb: none).
+struct Scan {
+  bool finite = true;
+  std::size_t k0 = 0, k1 = 0;
+};
+
+/// The integrals over the window, in one pass that also checks the samples' finiteness and finds
+/// the jumps of r (the same sums in the same order as the definitions in the header; the values
+/// are only used when every sample is finite).
+Scan integrals(const Signals& s, const Prepared& p, const Options& o, PlaneMetrics& m,
+               bool find_jumps) {
+  constexpr double kMax = std::numeric_limits<double>::max();
   const double ta = s.t[p.ka];
   m.samples = p.kb - p.ka;
-  // One pass; each sum accumulates in sample order, as the definitions in the header.
+  Scan sc;
+  sc.k0 = sc.k1 = p.kb;
+  bool finite = true;
+  // Each sum accumulates in sample order. The jump search stops at the second jump.
+  const auto jumps = [&](std::size_t k) {
+    if (!find_jumps || sc.k1 != p.kb || !isJump(s.r, k, o.edge_tol)) return;
+    if (sc.k0 == p.kb) {
+      if (std::isfinite(s.r[k - 1])) sc.k0 = k;
+    } else {
+      sc.k1 = k;
+    }
+  };
   double iae = 0.0, ise = 0.0, itae = 0.0;
   if (p.u.empty()) {
     for (std::size_t k = p.ka; k < p.kb; ++k) {
       const double e = s.r[k] - s.y[k];
+      finite &= std::abs(s.r[k]) <= kMax;  // false for NaN and +-inf
+      finite &= std::abs(s.y[k]) <= kMax;
+      jumps(k);
       iae += std::abs(e);
       ise += e * e;
       itae += (s.t[k] - ta) * std::abs(e);
     }
     m.iae = iae * p.ts, m.ise = ise * p.ts, m.itae = itae * p.ts;
-    return;
+    sc.finite = finite;
+    return sc;
   }
   const std::span<const double> c = o.control == Control::Saturated ? p.us : p.u;
   double iac = 0.0, tv = 0.0, u_max = 0.0, u_sat_max = 0.0;
   std::size_t saturated = 0;
   for (std::size_t k = p.ka; k < p.kb; ++k) {
     const double e = s.r[k] - s.y[k];
+    finite &= std::abs(s.r[k]) <= kMax;
+    finite &= std::abs(s.y[k]) <= kMax;
+    finite &= std::abs(p.u[k]) <= kMax;
+    finite &= std::abs(p.us[k]) <= kMax;
+    jumps(k);
     iae += std::abs(e);
     ise += e * e;
     itae += (s.t[k] - ta) * std::abs(e);
@@ -165,6 +199,8 @@ void integrals(const Signals& s, const Prepared& p, const Options& o, PlaneMetri
   m.iae = iae * p.ts, m.ise = ise * p.ts, m.itae = itae * p.ts;
   m.iac = iac * p.ts, m.tv = tv, m.u_max = u_max, m.u_sat_max = u_sat_max;
   m.sat_fraction = static_cast<double>(saturated) / static_cast<double>(m.samples);
+  sc.finite = finite;
+  return sc;
 }
 
 /// Step-response fields over the step range [k0, k1) (k1 − k0 ≥ 1).
@@ -199,10 +235,13 @@ void stepResponse(const Signals& s, const Prepared& p, const Options& o, std::si
   // Peak, overshoot, undershoot.
   std::size_t kp = k0;
   double over = 0.0, under = 0.0;
+  const double y_init = m.y_init, y_final = m.y_final;
+  double best = sg * (y[k0] - y_init);  // sg (y[kp] - y_init), kept rather than recomputed
   for (std::size_t k = k0; k < k1; ++k) {
-    if (sg * (y[k] - m.y_init) > sg * (y[kp] - m.y_init)) kp = k;
-    over = std::max(over, sg * (y[k] - m.y_final));
-    under = std::max(under, -sg * (y[k] - m.y_init));
+    const double v = sg * (y[k] - y_init);
+    if (v > best) kp = k, best = v;
+    over = std::max(over, sg * (y[k] - y_final));
+    under = std::max(under, -sg * (y[k] - y_init));
   }
   m.peak = y[kp];
   m.peak_time = t[kp] - m.t0;
@@ -245,15 +284,16 @@ PlaneMetrics failed(std::string why) {
 PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
                      const std::optional<StepSpec>& step) {
   if (std::string why = checkOptions(o); !why.empty()) return failed(why);
-  const Prepared p = prepare(s, w);
+  const Prepared p = prepare(s, w, /*check_samples=*/false);
   if (!p.failure.empty()) return failed(p.failure);
+  PlaneMetrics m;
+  const Scan sc = integrals(s, p, o, m, /*find_jumps=*/!step);
+  if (!sc.finite) return failed("non-finite sample (NaN or Inf) in the window");
   if (step &&
       !(std::isfinite(step->t0) && std::isfinite(step->y_init) && std::isfinite(step->amplitude))) {
     return failed("non-finite step specification");
   }
-  PlaneMetrics m;
   m.valid = true;
-  integrals(s, p, o, m);
 
   std::size_t k0 = p.kb, k1 = p.kb;
   if (step) {
@@ -266,12 +306,7 @@ PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
     m.y_init = step->y_init;
     m.y_ref = step->y_init + step->amplitude;
   } else {
-    for (std::size_t k = p.ka; k < p.kb; ++k) {
-      if (isJump(s.r, k, o.edge_tol) && std::isfinite(s.r[k - 1])) {
-        k0 = k;
-        break;
-      }
-    }
+    k0 = sc.k0;  // the first jump with a finite r before it
     const bool found = k0 < p.kb;
     if (found) {
       m.y_init = o.y_init_from_output ? s.y[k0] : s.r[k0 - 1];
@@ -283,10 +318,9 @@ PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
       m.has_step = true;
       m.t0 = s.t[k0];
       m.y_ref = s.r[k0];
-      // The step range ends at the next jump. A pending step has none: the scan above found
-      // no jump after ka (r is finite in the window, so none was skipped there).
-      k1 = found ? k0 + 1 : p.kb;
-      while (k1 < p.kb && !isJump(s.r, k1, o.edge_tol)) ++k1;
+      // The step range ends at the next jump. A pending step has none: the scan found no jump
+      // after ka (r is finite in the window, so none was skipped there).
+      k1 = found ? sc.k1 : p.kb;
     }
   }
   if (m.has_step) stepResponse(s, p, o, k0, k1, m);

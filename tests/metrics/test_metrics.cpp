@@ -314,4 +314,22 @@ TEST(Validity, NanRejectedWithFlag) {
   EXPECT_EQ(em.edges.size(), 1u);
 }
 
+TEST(Validity, NonFiniteSampleNamedAndStepRangeEndsAtTheNextJump) {
+  // The one pass over the window: a NaN anywhere in it is reported; outside it, it is not. The
+  // first jump (t = 1) opens the step, the second (t = 3) ends its range.
+  Record rec(
+      501, [](double t) { return t < 1.0 - 1e-9 ? 0.0 : (t < 3.0 - 1e-9 ? 1.0 : 0.5); },
+      [](double t) { return std::clamp(t - 1.0, 0.0, 1.0); });
+  const PlaneMetrics m = tras::metrics::compute(rec.sig());
+  ASSERT_TRUE(m.valid) << m.failure;
+  EXPECT_NEAR(m.t0, 1.0, 1e-12);
+  EXPECT_NEAR(m.duration, 2.0, 1e-9);  // [1, 3)
+  rec.y[450] = std::numeric_limits<double>::quiet_NaN();
+  const PlaneMetrics bad = tras::metrics::compute(rec.sig());
+  EXPECT_FALSE(bad.valid);
+  EXPECT_EQ(bad.failure, "non-finite sample (NaN or Inf) in the window");
+  EXPECT_EQ(bad.iae, 0.0);
+  EXPECT_TRUE(tras::metrics::compute(rec.sig(), {}, Window{0.0, 4.0}).valid);
+}
+
 }  // namespace
