@@ -123,6 +123,11 @@ void evaluate(const PreparedScenario& p, const AnyController& controller, Evalua
             controller);
       },
       s.model.model);
+  measure(p, ev);
+}
+
+void measure(const PreparedScenario& p, Evaluation& ev) {
+  const config::Scenario& s = *p.scenario;
   ev.horizontal = planeMetrics(ev.trace, 0, p.metric_options, ev.scratch);
   ev.vertical = planeMetrics(ev.trace, 1, p.metric_options, ev.scratch);
   ev.failed = ev.trace.failed;

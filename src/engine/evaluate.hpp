@@ -41,6 +41,9 @@ Evaluation evaluate(const PreparedScenario& p, const AnyController& controller);
 /// As above into `ev`, reusing its buffers: a campaign keeps one Evaluation per thread, so
 /// evaluations after a thread's first allocate (almost) nothing. Same values as above.
 void evaluate(const PreparedScenario& p, const AnyController& controller, Evaluation& ev);
+/// The part of evaluate() after the run: ev's metrics, failed, failure and penalty from
+/// ev.trace (for evaluators that fill the trace themselves, engine/evaluate_lanes).
+void measure(const PreparedScenario& p, Evaluation& ev);
 /// Convenience: prepare + evaluate.
 Evaluation evaluate(const config::Scenario& s, const AnyController& controller,
                     bool record_full = true);

@@ -64,6 +64,16 @@ class Characteristic {
   /// Both at once (the models' hot path): the table segment, or the polynomial's clamped
   /// argument, is found once for the two; the same values as control() and thrust().
   TRAS_ALWAYS_INLINE Values both(const T& w) const {
+    if constexpr (LaneScalar<T>) {
+      return bothLanes(w);
+    } else {
+      return bothScalar(w);
+    }
+  }
+
+ private:
+  /// double, Jet, AutoDiff: the branches on the value part.
+  TRAS_ALWAYS_INLINE Values bothScalar(const T& w) const {
     const double wv = valueOf(w);
     if (kind_ == Kind::Table) {
       // Segment containing w; the first/last segment extends beyond the ends (linear
@@ -82,6 +92,31 @@ class Characteristic {
     return {horner(control_, x), horner(thrust_, x)};
   }
 
+  /// Lanes: the same operations per lane; a table's segment is found per lane and its values
+  /// gathered, a polynomial's clamp is a select.
+  TRAS_ALWAYS_INLINE Values bothLanes(const T& w) const {
+    constexpr int W = T::kLaneWidth;
+    if (kind_ == Kind::Table) {
+      alignas(64) double wl[W], s0[W], c0[W], cs[W], t0[W], ts[W];
+      w.store(wl);
+      for (int l = 0; l < W; ++l) {
+        const auto i = static_cast<std::size_t>(segment(wl[l]));
+        s0[l] = speed_[i];
+        c0[l] = control_[i].lane(l), cs[l] = control_slope_[i].lane(l);
+        t0[l] = thrust_[i].lane(l), ts[l] = thrust_slope_[i].lane(l);
+      }
+      const T dw = w - T::load(s0);
+      return {T::load(c0) + dw * T::load(cs), T::load(t0) + dw * T::load(ts)};
+    }
+    T x = select(w < T(speed_min_), T(speed_min_), w);
+    x = select(w > T(speed_max_), T(speed_max_), x);
+    if (n_control_ > 0 && n_thrust_ > 0)
+      return {hornerN(fixed_control_.data(), n_control_, x),
+              hornerN(fixed_thrust_.data(), n_thrust_, x)};
+    return {horner(control_, x), horner(thrust_, x)};
+  }
+
+ public:
   Kind kind() const { return kind_; }
   /// Rotor speed bounds (rpm): +-inf for tables (they extrapolate), the clamp range otherwise.
   double speedMin() const { return speed_min_; }

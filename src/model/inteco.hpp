@@ -6,6 +6,7 @@
 
 #include "model/characteristic.hpp"
 #include "model/limits.hpp"
+#include "model/trig.hpp"
 #include "model/types.hpp"
 
 namespace tras::model {
@@ -55,9 +56,8 @@ class IntecoModel {
   /// dx/dt at (x, u), with the end-stop and rotor-bound gates applied.
   State<T> derivative(const State<T>& x, const Input<T>& u) const {
     using std::abs;
-    using std::cos;
-    using std::sin;
-    const T ca = cos(x[kAlphaV]), sa = sin(x[kAlphaV]);
+    T sa, ca;
+    sinCos(x[kAlphaV], sa, ca);
     const T J_h = p_.azimuthInertia(ca);
     const T Om_h = x[kMomentumH] / J_h;
     const T Om_v = x[kMomentumV] / p_.J_v;
@@ -99,8 +99,9 @@ class IntecoModel {
   T rotorSpeedH(const State<T>& x) const { return x[kRotorH]; }
   T rotorSpeedV(const State<T>& x) const { return x[kRotorV]; }
 
-  /// Enforces end stops and rotor bounds after a step; returns the active LimitFlag bits.
-  unsigned project(State<T>& x) const { return projectPlanes(x, p_.limits, rotorBounds()); }
+  /// Enforces end stops and rotor bounds after a step; returns the active LimitFlag bits
+  /// (on lanes: model::LimitMasks).
+  auto project(State<T>& x) const { return projectPlanes(x, p_.limits, rotorBounds()); }
 
   const IntecoParams<T>& params() const { return p_; }
   IntecoParams<T>& params() { return p_; }

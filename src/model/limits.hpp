@@ -10,12 +10,22 @@ namespace tras::model {
 template <class T>
 TRAS_ALWAYS_INLINE void gateEndStop(const T& angle, const T& momentum, T& d_angle, T& d_momentum,
                                     double lo, double hi, EndStop mode) {
-  const double a = valueOf(angle);
-  const bool at_hi = a >= hi, at_lo = a <= lo;
-  if ((at_hi && valueOf(d_angle) > 0) || (at_lo && valueOf(d_angle) < 0)) d_angle = T(0);
-  if (mode == EndStop::Inelastic) {
-    if (at_hi && valueOf(momentum) >= 0 && valueOf(d_momentum) > 0) d_momentum = T(0);
-    if (at_lo && valueOf(momentum) <= 0 && valueOf(d_momentum) < 0) d_momentum = T(0);
+  if constexpr (LaneScalar<T>) {  // the same tests per lane, the assignments by select
+    const T zero(0.0);
+    const auto at_hi = angle >= T(hi), at_lo = angle <= T(lo);
+    d_angle = select((at_hi & (d_angle > zero)) | (at_lo & (d_angle < zero)), zero, d_angle);
+    if (mode == EndStop::Inelastic) {
+      d_momentum = select(at_hi & (momentum >= zero) & (d_momentum > zero), zero, d_momentum);
+      d_momentum = select(at_lo & (momentum <= zero) & (d_momentum < zero), zero, d_momentum);
+    }
+  } else {
+    const double a = valueOf(angle);
+    const bool at_hi = a >= hi, at_lo = a <= lo;
+    if ((at_hi && valueOf(d_angle) > 0) || (at_lo && valueOf(d_angle) < 0)) d_angle = T(0);
+    if (mode == EndStop::Inelastic) {
+      if (at_hi && valueOf(momentum) >= 0 && valueOf(d_momentum) > 0) d_momentum = T(0);
+      if (at_lo && valueOf(momentum) <= 0 && valueOf(d_momentum) < 0) d_momentum = T(0);
+    }
   }
 }
 
@@ -24,6 +34,7 @@ TRAS_ALWAYS_INLINE void gateEndStop(const T& angle, const T& momentum, T& d_angl
 /// entries become constants (value set, derivative part zero).
 template <class T>
 TRAS_ALWAYS_INLINE bool projectEndStop(T& angle, T& momentum, double lo, double hi, EndStop mode) {
+  static_assert(!LaneScalar<T>, "lanes: projectEndStopLanes");
   if (valueOf(angle) >= hi) {
     angle = T(hi);
     if (mode == EndStop::Inelastic && valueOf(momentum) > 0) momentum = T(0);
@@ -40,8 +51,14 @@ TRAS_ALWAYS_INLINE bool projectEndStop(T& angle, T& momentum, double lo, double 
 /// Holds a rotor state at its bound: no outward derivative there.
 template <class T>
 TRAS_ALWAYS_INLINE void gateRotor(const T& state, T& d_state, double lo, double hi) {
-  const double s = valueOf(state);
-  if ((s >= hi && valueOf(d_state) > 0) || (s <= lo && valueOf(d_state) < 0)) d_state = T(0);
+  if constexpr (LaneScalar<T>) {
+    const T zero(0.0);
+    d_state = select(((state >= T(hi)) & (d_state > zero)) | ((state <= T(lo)) & (d_state < zero)),
+                     zero, d_state);
+  } else {
+    const double s = valueOf(state);
+    if ((s >= hi && valueOf(d_state) > 0) || (s <= lo && valueOf(d_state) < 0)) d_state = T(0);
+  }
 }
 
 /// Clamps a rotor state to [lo, hi]; returns true when it is at a bound.
@@ -57,6 +74,35 @@ TRAS_ALWAYS_INLINE bool projectRotor(T& state, double lo, double hi) {
   }
   return false;
 }
+
+/// Lanes: projectEndStop per lane (the first matching branch of the double code); returns the
+/// lanes at a stop.
+template <LaneScalar T>
+TRAS_ALWAYS_INLINE auto projectEndStopLanes(T& angle, T& momentum, double lo, double hi,
+                                            EndStop mode) {
+  const T zero(0.0);
+  const auto at_hi = angle >= T(hi);
+  const auto at_lo = (!at_hi) & (angle <= T(lo));
+  if (mode == EndStop::Inelastic)
+    momentum = select((at_hi & (momentum > zero)) | (at_lo & (momentum < zero)), zero, momentum);
+  angle = select(at_hi, T(hi), select(at_lo, T(lo), angle));
+  return at_hi | at_lo;
+}
+
+/// Lanes: projectRotor per lane; returns the lanes at a bound.
+template <LaneScalar T>
+TRAS_ALWAYS_INLINE auto projectRotorLanes(T& state, double lo, double hi) {
+  const auto at_hi = state >= T(hi);
+  const auto at_lo = (!at_hi) & (state <= T(lo));
+  state = select(at_hi, T(hi), select(at_lo, T(lo), state));
+  return at_hi | at_lo;
+}
+
+/// The LimitFlag bits of a lane projection, one mask per flag.
+template <class M>
+struct LimitMasks {
+  M stop_h, stop_v, rotor_h, rotor_v;
+};
 
 /// Rotor-state bounds of both planes, in the model's own rotor-state units.
 struct RotorBounds {
@@ -75,9 +121,10 @@ TRAS_ALWAYS_INLINE void gatePlanes(const State<T>& x, State<T>& dx, const Limits
   gateRotor(x[kRotorV], dx[kRotorV], r.v_lo, r.v_hi);
 }
 
-/// Both planes' projections after a step; returns the active LimitFlag bits.
+/// The double (and Jet, AutoDiff) projection of both planes; returns the LimitFlag bits.
 template <class T>
-TRAS_ALWAYS_INLINE unsigned projectPlanes(State<T>& x, const Limits& L, const RotorBounds& r) {
+TRAS_ALWAYS_INLINE unsigned projectPlanesScalar(State<T>& x, const Limits& L,
+                                                const RotorBounds& r) {
   unsigned f = kNoLimit;
   if (projectEndStop(x[kAlphaH], x[kMomentumH], L.alpha_h_min, L.alpha_h_max, L.end_stop))
     f |= kStopH;
@@ -86,6 +133,25 @@ TRAS_ALWAYS_INLINE unsigned projectPlanes(State<T>& x, const Limits& L, const Ro
   if (projectRotor(x[kRotorH], r.h_lo, r.h_hi)) f |= kRotorHLimit;
   if (projectRotor(x[kRotorV], r.v_lo, r.v_hi)) f |= kRotorVLimit;
   return f;
+}
+
+/// Both planes' projections after a step; returns the active LimitFlag bits (lanes: a
+/// LimitMasks of per-lane masks).
+template <class T>
+TRAS_ALWAYS_INLINE auto projectPlanes(State<T>& x, const Limits& L, const RotorBounds& r) {
+  if constexpr (LaneScalar<T>) {
+    using M = typename T::MaskType;
+    LimitMasks<M> f;
+    f.stop_h =
+        projectEndStopLanes(x[kAlphaH], x[kMomentumH], L.alpha_h_min, L.alpha_h_max, L.end_stop);
+    f.stop_v =
+        projectEndStopLanes(x[kAlphaV], x[kMomentumV], L.alpha_v_min, L.alpha_v_max, L.end_stop);
+    f.rotor_h = projectRotorLanes(x[kRotorH], r.h_lo, r.h_hi);
+    f.rotor_v = projectRotorLanes(x[kRotorV], r.v_lo, r.v_hi);
+    return f;
+  } else {
+    return projectPlanesScalar(x, L, r);
+  }
 }
 
 }  // namespace tras::model

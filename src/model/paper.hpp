@@ -7,6 +7,7 @@
 
 #include "model/characteristic.hpp"
 #include "model/limits.hpp"
+#include "model/trig.hpp"
 #include "model/types.hpp"
 
 namespace tras::model {
@@ -46,7 +47,7 @@ class PaperModel {
     kh_Jh_ = p_.k_h / p_.J_h, a1_Jh_ = p_.a1 / p_.J_h;
     kv_Jv_ = p_.k_v / p_.J_v, a2_Jv_ = p_.a2 / p_.J_v;
     A1_B1_ = p_.A1 - p_.B1, gC1_ = p_.g * p_.C1;
-    const double Ih = valueOf(p_.I_h), Iv = valueOf(p_.I_v);
+    const double Ih = firstValue(p_.I_h), Iv = firstValue(p_.I_v);
     bounds_ = {Ih * p_.tail.speedMin(), Ih * p_.tail.speedMax(), Iv * p_.main.speedMin(),
                Iv * p_.main.speedMax()};
   }
@@ -55,8 +56,6 @@ class PaperModel {
   /// The constant ratios (k_h / J_h, ...) are computed once in the constructor, the same values.
   State<T> derivative(const State<T>& x, const Input<T>& u) const {
     using std::abs;
-    using std::cos;
-    using std::sin;
     const T w_h = x[kRotorH] / p_.I_h;  // D1/D2: the polynomials take the speed x/I
     const T w_v = x[kRotorV] / p_.I_v;
     const auto ch = p_.tail.both(w_h), cv = p_.main.both(w_v);
@@ -67,10 +66,11 @@ class PaperModel {
         p_.l_t * ch.thrust - kh_Jh_ * x[kMomentumH] - a1_Jh_ * x[kMomentumH] * abs(w_h);
     dx[kRotorH] = u[0] - ch.control;
     dx[kAlphaV] = x[kMomentumV] / p_.J_v;
+    T sa, ca;
+    sinCos(x[kAlphaV], sa, ca);
     // D4/D4b: restoring gravity -(A1-B1) cos x4 - g C1 sin x4; D5: no spurious k_v on a2.
     dx[kMomentumV] = p_.l_m * cv.thrust - kv_Jv_ * x[kMomentumV] -
-                     a2_Jv_ * x[kMomentumV] * abs(w_v) - A1_B1_ * cos(x[kAlphaV]) -
-                     gC1_ * sin(x[kAlphaV]);
+                     a2_Jv_ * x[kMomentumV] * abs(w_v) - A1_B1_ * ca - gC1_ * sa;
     dx[kRotorV] = u[1] - cv.control;
     gate(x, dx);
     return dx;
@@ -93,7 +93,7 @@ class PaperModel {
   T rotorSpeedV(const State<T>& x) const { return x[kRotorV] / p_.I_v; }
 
   /// Enforces end stops and the rotor bounds (the monotone range of the paper's u(w), D8).
-  unsigned project(State<T>& x) const { return projectPlanes(x, p_.limits, rotorBounds()); }
+  auto project(State<T>& x) const { return projectPlanes(x, p_.limits, rotorBounds()); }
 
   /// The parameters (read-only: the model keeps values derived from them).
   const PaperParams<T>& params() const { return p_; }

@@ -22,6 +22,14 @@
 
 namespace tras::model {
 
+/// A SIMD lane scalar (tras::lanes::Lanes<W>): comparisons give per-lane masks, so the model
+/// code takes its select-based branch for it (decided per lane, the same bits as double).
+template <class T>
+concept LaneScalar = requires {
+  T::kLaneWidth;
+  typename T::MaskType;
+};
+
 /// The plain value of a scalar: identity for arithmetic types.
 template <class T>
 requires std::is_arithmetic_v<T>
@@ -42,6 +50,16 @@ requires requires(const T& t) {
   t.a;
 } &&(!requires(const T& t) { t.value(); }) inline double valueOf(const T& x) {
   return valueOf(x.a);
+}
+
+/// The value of lane 0 for a lane scalar (the models' parameters are the same on every lane),
+/// valueOf otherwise: for constants derived once, never for per-lane decisions.
+template <class T>
+inline double firstValue(const T& x) {
+  if constexpr (LaneScalar<T>)
+    return x.lane(0);
+  else
+    return valueOf(x);
 }
 
 }  // namespace tras::model

@@ -26,6 +26,7 @@ struct Estimates {
 template <int NYH, int NYV>
 class DecoupledDilqrc {
  public:
+  static constexpr int kNyH = NYH, kNyV = NYV;
   DecoupledDilqrc(const runtime::DilqrcGains<3, 1, NYH>& h,
                   const runtime::DilqrcGains<3, 1, NYV>& v)
       : h_(h), v_(v) {}
@@ -46,6 +47,9 @@ class DecoupledDilqrc {
     e.x_a = {h_.x_a()[0], v_.x_a()[0]};
     return e;
   }
+  /// The planes' runtime steps (gains, tables and state; for the lane closed loop).
+  const runtime::Dilqrc<3, 1, NYH>& horizontal() const { return h_; }
+  const runtime::Dilqrc<3, 1, NYV>& vertical() const { return v_; }
 
  private:
   runtime::Dilqrc<3, 1, NYH> h_;
