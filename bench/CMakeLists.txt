@@ -21,3 +21,9 @@ add_executable(tras_bench_kernel bench_kernel.cpp)
 target_link_libraries(tras_bench_kernel PRIVATE benchmark::benchmark tras_engine tras_warnings)
 target_compile_definitions(tras_bench_kernel PRIVATE TRAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(tras_bench_kernel PRIVATE ${PROJECT_SOURCE_DIR})
+
+# evaluateLanes at each SIMD lane width against evaluate() one by one (speed-up per core).
+add_executable(tras_bench_lanes bench_lanes.cpp)
+target_link_libraries(tras_bench_lanes PRIVATE benchmark::benchmark tras_engine tras_warnings)
+target_compile_definitions(tras_bench_lanes PRIVATE TRAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(tras_bench_lanes PRIVATE ${PROJECT_SOURCE_DIR})

@@ -80,7 +80,7 @@ template <class Dilqrc>
 bool toPlaneLane(const Dilqrc& c, PlaneLane& p) {
   if (!c.valid()) return false;
   const auto& g = c.gains();
-  constexpr int ny = static_cast<int>(g.y0.size());
+  const int ny = static_cast<int>(g.y0.size());
   for (int i = 0; i < 3; ++i) {
     p.K[i] = g.K[0][i], p.Gu[i] = g.Gu[i][0];
     for (int j = 0; j < 3; ++j) p.F[i][j] = g.F[i][j];
