@@ -95,6 +95,19 @@ class Lanes {
   /// Lanes from W consecutive doubles / into them.
   TRAS_ALWAYS_INLINE static Lanes load(const double* p) { return Batch::load_unaligned(p); }
   TRAS_ALWAYS_INLINE void store(double* p) const { b_.store_unaligned(p); }
+  /// Lane l = base[index lane l]; the index lanes hold integers 0 <= i < 2^52 (as doubles).
+  TRAS_ALWAYS_INLINE static Lanes gather(const double* base, const Lanes& index) {
+    using I = xsimd::batch<int64_t, typename ArchFor<W>::type>;
+    const Batch magic(4503599627370496.0);  // 2^52: i + 2^52 holds i in its low mantissa bits
+    const I i = xsimd::bitwise_cast<I>(index.b_ + magic) - xsimd::bitwise_cast<I>(magic);
+    return Batch::gather(base, i);
+  }
+  /// 0, 1, ..., W - 1.
+  TRAS_ALWAYS_INLINE static Lanes iota() {
+    alignas(64) double v[W];
+    for (int l = 0; l < W; ++l) v[l] = l;
+    return load(v);
+  }
   /// Lane l (0 <= l < W), read from memory (one load).
   TRAS_ALWAYS_INLINE double lane(int l) const {
     double v;
@@ -154,6 +167,8 @@ class Lanes {
   TRAS_ALWAYS_INLINE friend Lanes max(const Lanes& a, const Lanes& b) {
     return select(a < b, b, a);
   }
+  /// floor per lane (std::floor).
+  TRAS_ALWAYS_INLINE friend Lanes floor(const Lanes& a) { return xsimd::floor(a.b_); }
   /// Every lane finite.
   TRAS_ALWAYS_INLINE friend Mask<W> isFinite(const Lanes& a) { return (a - a) == Lanes(0.0); }
 

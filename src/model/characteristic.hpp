@@ -97,16 +97,13 @@ class Characteristic {
   TRAS_ALWAYS_INLINE Values bothLanes(const T& w) const {
     constexpr int W = T::kLaneWidth;
     if (kind_ == Kind::Table) {
-      alignas(64) double wl[W], s0[W], c0[W], cs[W], t0[W], ts[W];
-      w.store(wl);
-      for (int l = 0; l < W; ++l) {
-        const auto i = static_cast<std::size_t>(segment(wl[l]));
-        s0[l] = speed_[i];
-        c0[l] = control_[i].lane(l), cs[l] = control_slope_[i].lane(l);
-        t0[l] = thrust_[i].lane(l), ts[l] = thrust_slope_[i].lane(l);
-      }
-      const T dw = w - T::load(s0);
-      return {T::load(c0) + dw * T::load(cs), T::load(t0) + dw * T::load(ts)};
+      const T i = segmentLanes(w);
+      const T il = i * T(static_cast<double>(W)) + T::iota();  // lane l of entry i
+      const T dw = w - T::gather(speed_.data(), i);
+      const auto at = [&](const std::vector<T>& v) {
+        return T::gather(reinterpret_cast<const double*>(v.data()), il);
+      };
+      return {at(control_) + dw * at(control_slope_), at(thrust_) + dw * at(thrust_slope_)};
     }
     T x = select(w < T(speed_min_), T(speed_min_), w);
     x = select(w > T(speed_max_), T(speed_max_), x);
@@ -181,6 +178,7 @@ class Characteristic {
     // Bucket index over the speed range for the segment search (see segment()): bucket b
     // covers [w0 + b h, w0 + (b + 1) h) and holds the segment of its left end.
     bucket_.clear();
+    bucket_d_.clear();
     if (n < 2) return;
     const std::size_t nb = 4 * (n - 1);
     bucket_w0_ = speed_.front();
@@ -191,6 +189,7 @@ class Characteristic {
       const auto it = std::upper_bound(speed_.begin(), speed_.end(), lo);
       bucket_[b] = static_cast<int>(std::max<std::ptrdiff_t>((it - speed_.begin()) - 1, 0));
     }
+    if constexpr (LaneScalar<T>) bucket_d_.assign(bucket_.begin(), bucket_.end());
   }
 
   /// The table segment i with speed_[i] <= wv < speed_[i + 1], clamped to [0, n - 2] (the
@@ -209,6 +208,25 @@ class Characteristic {
     while (i > 0 && speed_[static_cast<std::size_t>(i)] > wv) --i;  // rounding guard
     while (i < last && speed_[static_cast<std::size_t>(i + 1)] <= wv) ++i;
     return i;
+  }
+
+  /// segment() on every lane (the index as a double in each lane): the bucket guess and the
+  /// same walk, all lanes at once; NaN, below-table and above-table lanes as segment().
+  TRAS_ALWAYS_INLINE T segmentLanes(const T& w) const {
+    const T last(static_cast<double>(speed_.size()) - 2.0);
+    const T zero(0.0), one(1.0);
+    const auto inside = (w >= T(speed_.front())) & (w < T(speed_.back()));
+    const T f = select(inside, (w - T(bucket_w0_)) * T(bucket_inv_h_), zero);
+    const T b = min(max(floor(f), zero), T(static_cast<double>(bucket_.size()) - 1.0));
+    T i = T::gather(bucket_d_.data(), b);
+    for (auto m = inside & (i > zero) & (T::gather(speed_.data(), i) > w); any(m);
+         m = m & (i > zero) & (T::gather(speed_.data(), i) > w))
+      i = select(m, i - one, i);
+    for (auto m = inside & (i < last) & (T::gather(speed_.data(), i + one) <= w); any(m);
+         m = m & (i < last) & (T::gather(speed_.data(), i + one) <= w))
+      i = select(m, i + one, i);
+    // Outside the table (NaN: not >= front, and segment() gives the last segment for it).
+    return select(inside, i, select(w >= T(speed_.front()) | (w != w), last, zero));
   }
 
   /// Polynomials of up to kFixed coefficients are also kept in the object (fixed_*), so the
@@ -288,7 +306,8 @@ class Characteristic {
   std::vector<T> control_, thrust_;
   std::vector<T> control_slope_, thrust_slope_;
   double speed_min_ = 0.0, speed_max_ = 0.0;
-  std::vector<int> bucket_;  ///< tables: segment at the left end of each bucket
+  std::vector<int> bucket_;       ///< tables: segment at the left end of each bucket
+  std::vector<double> bucket_d_;  ///< the same as doubles (lane scalars only: gathered)
   double bucket_w0_ = 0.0, bucket_inv_h_ = 0.0;
   std::array<T, kFixed> fixed_control_{}, fixed_thrust_{};  ///< polynomials: coefficients
   int n_control_ = 0, n_thrust_ = 0;                        ///< their counts (0: see fillFixed)
