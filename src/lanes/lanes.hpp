@@ -7,6 +7,7 @@
 // x86-64 baseline); W = 4 needs a TU compiled with -mavx2, W = 8 one with -mavx512f.
 #include <Eigen/Core>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <xsimd/xsimd.hpp>
 
@@ -95,12 +96,21 @@ class Lanes {
   /// Lanes from W consecutive doubles / into them.
   TRAS_ALWAYS_INLINE static Lanes load(const double* p) { return Batch::load_unaligned(p); }
   TRAS_ALWAYS_INLINE void store(double* p) const { b_.store_unaligned(p); }
-  /// Lane l = base[index lane l]; the index lanes hold integers 0 <= i < 2^52 (as doubles).
+  /// Lane l = base[index lane l]; the index lanes hold integers 0 <= i < 2^31 (as doubles).
+  /// AVX2/AVX-512F: one gather instruction (xsimd 8.1 emulates it); SSE2: two loads.
   TRAS_ALWAYS_INLINE static Lanes gather(const double* base, const Lanes& index) {
-    using I = xsimd::batch<int64_t, typename ArchFor<W>::type>;
-    const Batch magic(4503599627370496.0);  // 2^52: i + 2^52 holds i in its low mantissa bits
-    const I i = xsimd::bitwise_cast<I>(index.b_ + magic) - xsimd::bitwise_cast<I>(magic);
-    return Batch::gather(base, i);
+#if defined(__AVX512F__)
+    if constexpr (W == 8)
+      return Batch(_mm512_i32gather_pd(_mm512_cvttpd_epi32(index.b_), base, sizeof(double)));
+#endif
+#if defined(__AVX2__)
+    if constexpr (W == 4)
+      return Batch(_mm256_i32gather_pd(base, _mm256_cvttpd_epi32(index.b_), sizeof(double)));
+#endif
+    alignas(64) double v[W];
+    index.store(v);
+    for (double& x : v) x = base[static_cast<std::size_t>(x)];
+    return load(v);
   }
   /// 0, 1, ..., W - 1.
   TRAS_ALWAYS_INLINE static Lanes iota() {
@@ -114,7 +124,9 @@ class Lanes {
     std::memcpy(&v, reinterpret_cast<const char*>(&b_) + sizeof(double) * l, sizeof v);
     return v;
   }
-  double get(int l) const { return lane(l); }
+  double get(int l) const {
+    return lane(l);
+  }
   void set(int l, double x) {
     alignas(64) double v[W];
     b_.store_unaligned(v);
@@ -122,16 +134,36 @@ class Lanes {
     b_ = Batch::load_unaligned(v);
   }
 
-  TRAS_ALWAYS_INLINE friend Lanes operator+(const Lanes& a, const Lanes& b) { return a.b_ + b.b_; }
-  TRAS_ALWAYS_INLINE friend Lanes operator-(const Lanes& a, const Lanes& b) { return a.b_ - b.b_; }
-  TRAS_ALWAYS_INLINE friend Lanes operator*(const Lanes& a, const Lanes& b) { return a.b_ * b.b_; }
-  TRAS_ALWAYS_INLINE friend Lanes operator/(const Lanes& a, const Lanes& b) { return a.b_ / b.b_; }
-  TRAS_ALWAYS_INLINE friend Lanes operator-(const Lanes& a) { return -a.b_; }
-  TRAS_ALWAYS_INLINE friend Lanes operator+(const Lanes& a) { return a; }
-  TRAS_ALWAYS_INLINE Lanes& operator+=(const Lanes& o) { return *this = *this + o; }
-  TRAS_ALWAYS_INLINE Lanes& operator-=(const Lanes& o) { return *this = *this - o; }
-  TRAS_ALWAYS_INLINE Lanes& operator*=(const Lanes& o) { return *this = *this * o; }
-  TRAS_ALWAYS_INLINE Lanes& operator/=(const Lanes& o) { return *this = *this / o; }
+  TRAS_ALWAYS_INLINE friend Lanes operator+(const Lanes& a, const Lanes& b) {
+    return a.b_ + b.b_;
+  }
+  TRAS_ALWAYS_INLINE friend Lanes operator-(const Lanes& a, const Lanes& b) {
+    return a.b_ - b.b_;
+  }
+  TRAS_ALWAYS_INLINE friend Lanes operator*(const Lanes& a, const Lanes& b) {
+    return a.b_ * b.b_;
+  }
+  TRAS_ALWAYS_INLINE friend Lanes operator/(const Lanes& a, const Lanes& b) {
+    return a.b_ / b.b_;
+  }
+  TRAS_ALWAYS_INLINE friend Lanes operator-(const Lanes& a) {
+    return -a.b_;
+  }
+  TRAS_ALWAYS_INLINE friend Lanes operator+(const Lanes& a) {
+    return a;
+  }
+  TRAS_ALWAYS_INLINE Lanes& operator+=(const Lanes& o) {
+    return *this = *this + o;
+  }
+  TRAS_ALWAYS_INLINE Lanes& operator-=(const Lanes& o) {
+    return *this = *this - o;
+  }
+  TRAS_ALWAYS_INLINE Lanes& operator*=(const Lanes& o) {
+    return *this = *this * o;
+  }
+  TRAS_ALWAYS_INLINE Lanes& operator/=(const Lanes& o) {
+    return *this = *this / o;
+  }
 
   // Comparisons as C++'s on double: false on NaN, except != (true on NaN; xsimd's AVX neq is
   // ordered, hence !(a == b)).
@@ -159,7 +191,9 @@ class Lanes {
     return xsimd::select(m.bits(), a.b_, b.b_);
   }
   /// |a| (the sign bit cleared, as std::abs).
-  TRAS_ALWAYS_INLINE friend Lanes abs(const Lanes& a) { return xsimd::abs(a.b_); }
+  TRAS_ALWAYS_INLINE friend Lanes abs(const Lanes& a) {
+    return xsimd::abs(a.b_);
+  }
   /// a < b ? a : b and a > b ? a : b per lane (std::min/std::max of the lane values; b on NaN).
   TRAS_ALWAYS_INLINE friend Lanes min(const Lanes& a, const Lanes& b) {
     return select(b < a, b, a);
@@ -168,9 +202,13 @@ class Lanes {
     return select(a < b, b, a);
   }
   /// floor per lane (std::floor).
-  TRAS_ALWAYS_INLINE friend Lanes floor(const Lanes& a) { return xsimd::floor(a.b_); }
+  TRAS_ALWAYS_INLINE friend Lanes floor(const Lanes& a) {
+    return xsimd::floor(a.b_);
+  }
   /// Every lane finite.
-  TRAS_ALWAYS_INLINE friend Mask<W> isFinite(const Lanes& a) { return (a - a) == Lanes(0.0); }
+  TRAS_ALWAYS_INLINE friend Mask<W> isFinite(const Lanes& a) {
+    return (a - a) == Lanes(0.0);
+  }
 
  private:
   Batch b_;
