@@ -97,13 +97,27 @@ class Characteristic {
   TRAS_ALWAYS_INLINE Values bothLanes(const T& w) const {
     constexpr int W = T::kLaneWidth;
     if (kind_ == Kind::Table) {
-      const T i = segmentLanes(w);
-      const T il = i * T(static_cast<double>(W)) + T::iota();  // lane l of entry i
-      const T dw = w - T::gather(speed_.data(), i);
-      const auto at = [&](const std::vector<T>& v) {
-        return T::gather(reinterpret_cast<const double*>(v.data()), il);
-      };
-      return {at(control_) + dw * at(control_slope_), at(thrust_) + dw * at(thrust_slope_)};
+      if constexpr (W <= 2) {  // without gather instructions: lane by lane
+        alignas(64) double wl[W], s0[W], c0[W], cs[W], t0[W], ts[W];
+        w.store(wl);
+        for (int l = 0; l < W; ++l) {
+          const auto i = static_cast<std::size_t>(segment(wl[l]));
+          s0[l] = speed_[i];
+          c0[l] = control_[i].lane(l), cs[l] = control_slope_[i].lane(l);
+          t0[l] = thrust_[i].lane(l), ts[l] = thrust_slope_[i].lane(l);
+        }
+        const T dw = w - T::load(s0);
+        return {T::load(c0) + dw * T::load(cs), T::load(t0) + dw * T::load(ts)};
+      } else {
+        T s_i;
+        const T i = segmentLanes(w, s_i);
+        const T il = i * T(static_cast<double>(W)) + T::iota();  // lane l of entry i
+        const T dw = w - s_i;
+        const auto at = [&](const std::vector<T>& v) {
+          return T::gather(reinterpret_cast<const double*>(v.data()), il);
+        };
+        return {at(control_) + dw * at(control_slope_), at(thrust_) + dw * at(thrust_slope_)};
+      }
     }
     T x = select(w < T(speed_min_), T(speed_min_), w);
     x = select(w > T(speed_max_), T(speed_max_), x);
@@ -212,21 +226,30 @@ class Characteristic {
 
   /// segment() on every lane (the index as a double in each lane): the bucket guess and the
   /// same walk, all lanes at once; NaN, below-table and above-table lanes as segment().
-  TRAS_ALWAYS_INLINE T segmentLanes(const T& w) const {
+  TRAS_ALWAYS_INLINE T segmentLanes(const T& w, T& speed_i) const {
     const T last(static_cast<double>(speed_.size()) - 2.0);
     const T zero(0.0), one(1.0);
     const auto inside = (w >= T(speed_.front())) & (w < T(speed_.back()));
     const T f = select(inside, (w - T(bucket_w0_)) * T(bucket_inv_h_), zero);
     const T b = min(max(floor(f), zero), T(static_cast<double>(bucket_.size()) - 1.0));
     T i = T::gather(bucket_d_.data(), b);
-    for (auto m = inside & (i > zero) & (T::gather(speed_.data(), i) > w); any(m);
-         m = m & (i > zero) & (T::gather(speed_.data(), i) > w))
-      i = select(m, i - one, i);
-    for (auto m = inside & (i < last) & (T::gather(speed_.data(), i + one) <= w); any(m);
-         m = m & (i < last) & (T::gather(speed_.data(), i + one) <= w))
-      i = select(m, i + one, i);
+    speed_i = T::gather(speed_.data(), i);
+    const auto down = inside & (i > zero) & (speed_i > w);
+    const auto up = inside & (i < last) & (T::gather(speed_.data(), i + one) <= w);
+    const bool guessed = !any(down | up);  // the bucket's segment (almost always)
+    if (!guessed) [[unlikely]] {
+      for (auto m = down; any(m); m = m & (i > zero) & (T::gather(speed_.data(), i) > w))
+        i = select(m, i - one, i);
+      for (auto m = inside & (i < last) & (T::gather(speed_.data(), i + one) <= w); any(m);
+           m = m & (i < last) & (T::gather(speed_.data(), i + one) <= w))
+        i = select(m, i + one, i);
+    }
+    if (guessed && all(inside)) [[likely]]
+      return i;
     // Outside the table (NaN: not >= front, and segment() gives the last segment for it).
-    return select(inside, i, select(w >= T(speed_.front()) | (w != w), last, zero));
+    i = select(inside, i, select((w >= T(speed_.front())) | (w != w), last, zero));
+    speed_i = T::gather(speed_.data(), i);
+    return i;
   }
 
   /// Polynomials of up to kFixed coefficients are also kept in the object (fixed_*), so the
