@@ -37,6 +37,7 @@ struct Scratch {
   std::vector<lanes::LaneController> controllers;
   std::vector<lanes::LaneResult> results;
   std::vector<std::size_t> group;
+  std::vector<char> done;
 };
 
 /// The trace's record_full = false part sized for n samples (the kernel writes into it).
@@ -164,7 +165,8 @@ void evaluateLanes(const PreparedScenario& p, std::span<const AnyController* con
       s.model.model);
 
   // Candidates by decoupled variant (lanes share NYH, NYV); every other one by itself.
-  std::vector<char> done(c.size(), 0);
+  std::vector<char>& done = sc.done;
+  done.assign(c.size(), 0);
   auto lanesOf = [&]<class Controller>(std::type_identity<Controller>) {
     sc.group.clear();
     for (std::size_t i = 0; i < c.size(); ++i) {
