@@ -1,6 +1,4 @@
 #pragma once
-// STUB in branch `batch` (helper `lanes` owns this file; its version replaces this one at the
-// merge: same declarations): evaluateLanes runs evaluate() one by one.
 // Evaluations of several controllers on one prepared scenario in SIMD lanes (src/lanes): W
 // decoupled-DILQRC candidates in lockstep, lane i bit for bit the one-lane evaluate().
 // Falls back to evaluate() one by one for full traces, CVODE, coupled DILQRC, CCPIDC, an

@@ -64,6 +64,16 @@ class Characteristic {
   /// Both at once (the models' hot path): the table segment, or the polynomial's clamped
   /// argument, is found once for the two; the same values as control() and thrust().
   TRAS_ALWAYS_INLINE Values both(const T& w) const {
+    if constexpr (LaneScalar<T>) {
+      return bothLanes(w);
+    } else {
+      return bothScalar(w);
+    }
+  }
+
+ private:
+  /// double, Jet, AutoDiff: the branches on the value part.
+  TRAS_ALWAYS_INLINE Values bothScalar(const T& w) const {
     const double wv = valueOf(w);
     if (kind_ == Kind::Table) {
       // Segment containing w; the first/last segment extends beyond the ends (linear
@@ -82,6 +92,42 @@ class Characteristic {
     return {horner(control_, x), horner(thrust_, x)};
   }
 
+  /// Lanes: the same operations per lane; a table's segment is found per lane and its values
+  /// gathered, a polynomial's clamp is a select.
+  TRAS_ALWAYS_INLINE Values bothLanes(const T& w) const {
+    constexpr int W = T::kLaneWidth;
+    if (kind_ == Kind::Table) {
+      if constexpr (W <= 2) {  // without gather instructions: lane by lane
+        alignas(64) double wl[W], s0[W], c0[W], cs[W], t0[W], ts[W];
+        w.store(wl);
+        for (int l = 0; l < W; ++l) {
+          const auto i = static_cast<std::size_t>(segment(wl[l]));
+          s0[l] = speed_[i];
+          c0[l] = control_[i].lane(l), cs[l] = control_slope_[i].lane(l);
+          t0[l] = thrust_[i].lane(l), ts[l] = thrust_slope_[i].lane(l);
+        }
+        const T dw = w - T::load(s0);
+        return {T::load(c0) + dw * T::load(cs), T::load(t0) + dw * T::load(ts)};
+      } else {
+        T s_i;
+        const T i = segmentLanes(w, s_i);
+        const T il = i * T(static_cast<double>(W)) + T::iota();  // lane l of entry i
+        const T dw = w - s_i;
+        const auto at = [&](const std::vector<T>& v) {
+          return T::gather(reinterpret_cast<const double*>(v.data()), il);
+        };
+        return {at(control_) + dw * at(control_slope_), at(thrust_) + dw * at(thrust_slope_)};
+      }
+    }
+    T x = select(w < T(speed_min_), T(speed_min_), w);
+    x = select(w > T(speed_max_), T(speed_max_), x);
+    if (n_control_ > 0 && n_thrust_ > 0)
+      return {hornerN(fixed_control_.data(), n_control_, x),
+              hornerN(fixed_thrust_.data(), n_thrust_, x)};
+    return {horner(control_, x), horner(thrust_, x)};
+  }
+
+ public:
   Kind kind() const { return kind_; }
   /// Rotor speed bounds (rpm): +-inf for tables (they extrapolate), the clamp range otherwise.
   double speedMin() const { return speed_min_; }
@@ -146,6 +192,7 @@ class Characteristic {
     // Bucket index over the speed range for the segment search (see segment()): bucket b
     // covers [w0 + b h, w0 + (b + 1) h) and holds the segment of its left end.
     bucket_.clear();
+    bucket_d_.clear();
     if (n < 2) return;
     const std::size_t nb = 4 * (n - 1);
     bucket_w0_ = speed_.front();
@@ -156,6 +203,7 @@ class Characteristic {
       const auto it = std::upper_bound(speed_.begin(), speed_.end(), lo);
       bucket_[b] = static_cast<int>(std::max<std::ptrdiff_t>((it - speed_.begin()) - 1, 0));
     }
+    if constexpr (LaneScalar<T>) bucket_d_.assign(bucket_.begin(), bucket_.end());
   }
 
   /// The table segment i with speed_[i] <= wv < speed_[i + 1], clamped to [0, n - 2] (the
@@ -173,6 +221,34 @@ class Characteristic {
     std::ptrdiff_t i = bucket_[static_cast<std::size_t>(b)];
     while (i > 0 && speed_[static_cast<std::size_t>(i)] > wv) --i;  // rounding guard
     while (i < last && speed_[static_cast<std::size_t>(i + 1)] <= wv) ++i;
+    return i;
+  }
+
+  /// segment() on every lane (the index as a double in each lane): the bucket guess and the
+  /// same walk, all lanes at once; NaN, below-table and above-table lanes as segment().
+  TRAS_ALWAYS_INLINE T segmentLanes(const T& w, T& speed_i) const {
+    const T last(static_cast<double>(speed_.size()) - 2.0);
+    const T zero(0.0), one(1.0);
+    const auto inside = (w >= T(speed_.front())) & (w < T(speed_.back()));
+    const T f = select(inside, (w - T(bucket_w0_)) * T(bucket_inv_h_), zero);
+    const T b = min(max(floor(f), zero), T(static_cast<double>(bucket_.size()) - 1.0));
+    T i = T::gather(bucket_d_.data(), b);
+    speed_i = T::gather(speed_.data(), i);
+    const auto down = inside & (i > zero) & (speed_i > w);
+    const auto up = inside & (i < last) & (T::gather(speed_.data(), i + one) <= w);
+    const bool guessed = !any(down | up);  // the bucket's segment (almost always)
+    if (!guessed) [[unlikely]] {
+      for (auto m = down; any(m); m = m & (i > zero) & (T::gather(speed_.data(), i) > w))
+        i = select(m, i - one, i);
+      for (auto m = inside & (i < last) & (T::gather(speed_.data(), i + one) <= w); any(m);
+           m = m & (i < last) & (T::gather(speed_.data(), i + one) <= w))
+        i = select(m, i + one, i);
+    }
+    if (guessed && all(inside)) [[likely]]
+      return i;
+    // Outside the table (NaN: not >= front, and segment() gives the last segment for it).
+    i = select(inside, i, select((w >= T(speed_.front())) | (w != w), last, zero));
+    speed_i = T::gather(speed_.data(), i);
     return i;
   }
 
@@ -253,7 +329,8 @@ class Characteristic {
   std::vector<T> control_, thrust_;
   std::vector<T> control_slope_, thrust_slope_;
   double speed_min_ = 0.0, speed_max_ = 0.0;
-  std::vector<int> bucket_;  ///< tables: segment at the left end of each bucket
+  std::vector<int> bucket_;       ///< tables: segment at the left end of each bucket
+  std::vector<double> bucket_d_;  ///< the same as doubles (lane scalars only: gathered)
   double bucket_w0_ = 0.0, bucket_inv_h_ = 0.0;
   std::array<T, kFixed> fixed_control_{}, fixed_thrust_{};  ///< polynomials: coefficients
   int n_control_ = 0, n_thrust_ = 0;                        ///< their counts (0: see fillFixed)

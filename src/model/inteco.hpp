@@ -99,8 +99,9 @@ class IntecoModel {
   T rotorSpeedH(const State<T>& x) const { return x[kRotorH]; }
   T rotorSpeedV(const State<T>& x) const { return x[kRotorV]; }
 
-  /// Enforces end stops and rotor bounds after a step; returns the active LimitFlag bits.
-  unsigned project(State<T>& x) const { return projectPlanes(x, p_.limits, rotorBounds()); }
+  /// Enforces end stops and rotor bounds after a step; returns the active LimitFlag bits
+  /// (on lanes: model::LimitMasks).
+  auto project(State<T>& x) const { return projectPlanes(x, p_.limits, rotorBounds()); }
 
   const IntecoParams<T>& params() const { return p_; }
   IntecoParams<T>& params() { return p_; }

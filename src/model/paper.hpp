@@ -47,7 +47,7 @@ class PaperModel {
     kh_Jh_ = p_.k_h / p_.J_h, a1_Jh_ = p_.a1 / p_.J_h;
     kv_Jv_ = p_.k_v / p_.J_v, a2_Jv_ = p_.a2 / p_.J_v;
     A1_B1_ = p_.A1 - p_.B1, gC1_ = p_.g * p_.C1;
-    const double Ih = valueOf(p_.I_h), Iv = valueOf(p_.I_v);
+    const double Ih = firstValue(p_.I_h), Iv = firstValue(p_.I_v);
     bounds_ = {Ih * p_.tail.speedMin(), Ih * p_.tail.speedMax(), Iv * p_.main.speedMin(),
                Iv * p_.main.speedMax()};
   }
@@ -66,6 +66,8 @@ class PaperModel {
         p_.l_t * ch.thrust - kh_Jh_ * x[kMomentumH] - a1_Jh_ * x[kMomentumH] * abs(w_h);
     dx[kRotorH] = u[0] - ch.control;
     dx[kAlphaV] = x[kMomentumV] / p_.J_v;
+    T sa, ca;
+    sinCos(x[kAlphaV], sa, ca);
     // D4/D4b: restoring gravity -(A1-B1) cos x4 - g C1 sin x4; D5: no spurious k_v on a2.
     T sa, ca;
     sinCos(x[kAlphaV], sa, ca);
@@ -93,7 +95,7 @@ class PaperModel {
   T rotorSpeedV(const State<T>& x) const { return x[kRotorV] / p_.I_v; }
 
   /// Enforces end stops and the rotor bounds (the monotone range of the paper's u(w), D8).
-  unsigned project(State<T>& x) const { return projectPlanes(x, p_.limits, rotorBounds()); }
+  auto project(State<T>& x) const { return projectPlanes(x, p_.limits, rotorBounds()); }
 
   /// The parameters (read-only: the model keeps values derived from them).
   const PaperParams<T>& params() const { return p_; }

@@ -94,13 +94,15 @@ TRAS_ALWAYS_INLINE void sinCos(double x, double& s, double& c) {
   detail::sinCosReduced(x, s, c);
 }
 
-/// Other scalars (Eigen::AutoDiffScalar, ceres::Jet): their own sin and cos (found by ADL).
-/// SIMD lane types bring a more specialised overload in their namespace.
+/// Other scalars (ceres::Jet, Eigen::AutoDiffScalar): their own sin and cos (found by ADL).
+/// SIMD lane types bring their own, more specialised overload (the double bits on each lane).
 template <class T>
-requires(!std::is_arithmetic_v<T>) inline void sinCos(const T& x, T& s, T& c) {
+requires(!std::is_arithmetic_v<T>)
+TRAS_ALWAYS_INLINE void sinCos(const T& x, T& s, T& c) {
   using std::cos;
   using std::sin;
-  s = sin(x), c = cos(x);
+  s = sin(x);
+  c = cos(x);
 }
 
 }  // namespace tras::model
