@@ -16,8 +16,11 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   # refuses -mavx512f without -mfma) and its static alignment that of the baseline, so the
   # double types these units share with the others keep their layout.
   set(_eigen_as_baseline "EIGEN_DONT_VECTORIZE;EIGEN_MAX_STATIC_ALIGN_BYTES=16")
-  set_source_files_properties(kernel_w4.cpp PROPERTIES COMPILE_OPTIONS "-mavx2"
+  # -Wno-maybe-uninitialized: GCC 12's AVX2/AVX-512F intrinsics start from _mm*_undefined_*()
+  # sources (gathers, conversions, roundscale), which its middle end then reports when inlined.
+  set(_intrinsics_quiet "-Wno-maybe-uninitialized")
+  set_source_files_properties(kernel_w4.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;${_intrinsics_quiet}"
                               COMPILE_DEFINITIONS "${_eigen_as_baseline}")
-  set_source_files_properties(kernel_w8.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f"
+  set_source_files_properties(kernel_w8.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;${_intrinsics_quiet}"
                               COMPILE_DEFINITIONS "${_eigen_as_baseline}")
 endif()

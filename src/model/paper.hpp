@@ -66,8 +66,6 @@ class PaperModel {
         p_.l_t * ch.thrust - kh_Jh_ * x[kMomentumH] - a1_Jh_ * x[kMomentumH] * abs(w_h);
     dx[kRotorH] = u[0] - ch.control;
     dx[kAlphaV] = x[kMomentumV] / p_.J_v;
-    T sa, ca;
-    sinCos(x[kAlphaV], sa, ca);
     // D4/D4b: restoring gravity -(A1-B1) cos x4 - g C1 sin x4; D5: no spurious k_v on a2.
     T sa, ca;
     sinCos(x[kAlphaV], sa, ca);

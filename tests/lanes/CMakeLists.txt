@@ -6,9 +6,9 @@ target_compile_options(lanes_test_model_lanes PRIVATE -ffp-contract=off)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   target_compile_definitions(lanes_test_model_lanes PRIVATE TRAS_LANES_X86=1)
   set(_eigen_as_baseline "EIGEN_DONT_VECTORIZE;EIGEN_MAX_STATIC_ALIGN_BYTES=16")
-  set_source_files_properties(probe_w4.cpp PROPERTIES COMPILE_OPTIONS "-mavx2"
+  set_source_files_properties(probe_w4.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-Wno-maybe-uninitialized"
                               COMPILE_DEFINITIONS "${_eigen_as_baseline}")
-  set_source_files_properties(probe_w8.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f"
+  set_source_files_properties(probe_w8.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-Wno-maybe-uninitialized"
                               COMPILE_DEFINITIONS "${_eigen_as_baseline}")
 endif()
 
