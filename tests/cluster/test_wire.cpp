@@ -12,6 +12,7 @@
 #include "cluster/wire.hpp"
 #include "engine/batch.hpp"
 #include "engine/campaign.hpp"
+#include "tests/engine/batch_slices.hpp"
 
 namespace {
 using namespace tras;
@@ -115,21 +116,7 @@ TEST(BatchSlices, AnyPartitionScoresAsOneBatch) {
   const auto whole = engine::evaluateBatch(batch, ctx, engine::Phase::Horizontal, 2);
   ASSERT_EQ(whole[2].status, engine::CandidateStatus::DesignFailed);
   for (std::size_t parts : {2u, 3u, 4u, 15u}) {
-    std::vector<engine::BatchSlice> slices;
-    for (std::size_t r = 0; r < parts; ++r) {
-      const auto [b, e] = engine::slicePart(batch.size() * s, parts, r);
-      if (b == e) {
-        slices.push_back({b, e, {}, {}});
-        continue;
-      }
-      const std::size_t first = b / s, last = (e - 1) / s + 1;
-      const std::vector<engine::ControllerSpec> mine(batch.begin() + first, batch.begin() + last);
-      engine::BatchSlice sl = engine::evaluateSlice(mine, ctx, engine::Phase::Horizontal, 1,
-                                                    b - first * s, e - first * s);
-      sl.begin = b, sl.end = e;
-      slices.push_back(std::move(sl));
-    }
-    const auto got = engine::assembleBatch(std::move(slices), batch.size(), ctx);
+    const auto got = test::evaluateBySlices(batch, ctx, engine::Phase::Horizontal, parts, 1);
     ASSERT_EQ(got.size(), whole.size());
     for (std::size_t i = 0; i < got.size(); ++i) {
       EXPECT_EQ(got[i].cost, whole[i].cost) << parts << " parts, candidate " << i;

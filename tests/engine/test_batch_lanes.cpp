@@ -18,6 +18,7 @@
 #include "engine/batch.hpp"
 #include "engine/campaign.hpp"
 #include "engine/evaluate_lanes.hpp"
+#include "tests/engine/batch_slices.hpp"
 
 namespace fs = std::filesystem;
 using namespace tras;
@@ -70,22 +71,7 @@ void expectSameScores(const std::vector<engine::CandidateScore>& got,
 std::vector<engine::CandidateScore> bySlices(const std::vector<engine::ControllerSpec>& batch,
                                              const engine::CampaignContext& ctx, std::size_t parts,
                                              int threads) {
-  const std::size_t s = ctx.scenarios.size();
-  std::vector<engine::BatchSlice> slices;
-  for (std::size_t r = 0; r < parts; ++r) {
-    const auto [b, e] = engine::slicePart(batch.size() * s, parts, r);
-    if (b == e) {
-      slices.push_back({b, e, {}, {}});
-      continue;
-    }
-    const std::size_t first = b / s, last = (e - 1) / s + 1;
-    const std::vector<engine::ControllerSpec> mine(batch.begin() + first, batch.begin() + last);
-    engine::BatchSlice sl = engine::evaluateSlice(mine, ctx, engine::Phase::Horizontal, threads,
-                                                  b - first * s, e - first * s);
-    sl.begin = b, sl.end = e;
-    slices.push_back(std::move(sl));
-  }
-  return engine::assembleBatch(std::move(slices), batch.size(), ctx);
+  return test::evaluateBySlices(batch, ctx, engine::Phase::Horizontal, parts, threads);
 }
 
 /// The paper campaign (paper.yaml: its scenario, controller, search, objective and PSO
