@@ -97,8 +97,7 @@ TRAS_ALWAYS_INLINE void sinCos(double x, double& s, double& c) {
 /// Other scalars (ceres::Jet, Eigen::AutoDiffScalar): their own sin and cos (found by ADL).
 /// SIMD lane types bring their own, more specialised overload (the double bits on each lane).
 template <class T>
-requires(!std::is_arithmetic_v<T>)
-TRAS_ALWAYS_INLINE void sinCos(const T& x, T& s, T& c) {
+requires(!std::is_arithmetic_v<T>) TRAS_ALWAYS_INLINE void sinCos(const T& x, T& s, T& c) {
   using std::cos;
   using std::sin;
   s = sin(x);
