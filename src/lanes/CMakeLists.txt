@@ -10,17 +10,21 @@ if(TARGET xsimd)  # its headers only (the target's link interface names xtl, not
   target_include_directories(tras_lanes SYSTEM PUBLIC ${_xsimd_inc})
 endif()
 target_compile_options(tras_lanes PRIVATE -ffp-contract=off)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
-  target_compile_definitions(tras_lanes PRIVATE TRAS_LANES_X86=1)
-  # Eigen holds the lanes' states only (no Eigen arithmetic): its own vectorisation off (it
-  # refuses -mavx512f without -mfma) and its static alignment that of the baseline, so the
-  # double types these units share with the others keep their layout.
-  set(_eigen_as_baseline "EIGEN_DONT_VECTORIZE;EIGEN_MAX_STATIC_ALIGN_BYTES=16")
-  # -Wno-maybe-uninitialized: GCC 12's AVX2/AVX-512F intrinsics start from _mm*_undefined_*()
-  # sources (gathers, conversions, roundscale), which its middle end then reports when inlined.
-  set(_intrinsics_quiet "-Wno-maybe-uninitialized")
-  set_source_files_properties(kernel_w4.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;${_intrinsics_quiet}"
-                              COMPILE_DEFINITIONS "${_eigen_as_baseline}")
-  set_source_files_properties(kernel_w8.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;${_intrinsics_quiet}"
-                              COMPILE_DEFINITIONS "${_eigen_as_baseline}")
-endif()
+# tras_lane_units(TARGET W4_SOURCE W8_SOURCE): the x86 flags of the wide units (also used by
+# tests/lanes' probes). Eigen holds the lanes' states only (no Eigen arithmetic): its own
+# vectorisation off (it refuses -mavx512f without -mfma) and its static alignment that of the
+# baseline, so the double types these units share with the others keep their layout.
+# -Wno-maybe-uninitialized: GCC 12's AVX2/AVX-512F intrinsics start from _mm*_undefined_*()
+# sources (gathers, conversions, roundscale), which its middle end then reports when inlined.
+function(tras_lane_units target w4 w8)
+  if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+    return()
+  endif()
+  target_compile_definitions(${target} PRIVATE TRAS_LANES_X86=1)
+  set(eigen_as_baseline "EIGEN_DONT_VECTORIZE;EIGEN_MAX_STATIC_ALIGN_BYTES=16")
+  set_source_files_properties(${w4} PROPERTIES COMPILE_OPTIONS "-mavx2;-Wno-maybe-uninitialized"
+                              COMPILE_DEFINITIONS "${eigen_as_baseline}")
+  set_source_files_properties(${w8} PROPERTIES COMPILE_OPTIONS "-mavx512f;-Wno-maybe-uninitialized"
+                              COMPILE_DEFINITIONS "${eigen_as_baseline}")
+endfunction()
+tras_lane_units(tras_lanes kernel_w4.cpp kernel_w8.cpp)
