@@ -1,6 +1,6 @@
 // `tras linearize MODEL_FILE`: A, B, C, D at a trim point (or a given point) by automatic
 // differentiation, eigenvalues, and the per-plane 3-state blocks the decoupled design uses.
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/format.hpp"
 #include "config/model_file.hpp"
+#include "control/eig.hpp"
 #include "model/linear.hpp"
 #include "model/trim.hpp"
 #include "util/error.hpp"
@@ -24,14 +25,14 @@ struct Options {
 };
 
 nlohmann::json eigJson(const Eigen::MatrixXd& A) {
-  const Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  const Eigen::VectorXcd e = control::eig(A);
   nlohmann::json v = nlohmann::json::array();
   for (int i = 0; i < e.size(); ++i) v.push_back({e[i].real(), e[i].imag()});
   return v;
 }
 
 void printEig(const Eigen::MatrixXd& A) {
-  const Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  const Eigen::VectorXcd e = control::eig(A);
   std::printf("eigenvalues:");
   for (int i = 0; i < e.size(); ++i)
     std::printf(e[i].imag() == 0 ? " %.6g" : " %.6g%+.6gi", e[i].real(), e[i].imag());

@@ -4,7 +4,7 @@
 #include <yaml-cpp/yaml.h>
 #include <algorithm>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -12,6 +12,7 @@
 
 #include "config/model_file.hpp"
 #include "config/node.hpp"
+#include "control/eig.hpp"
 #include "model/linear.hpp"
 #include "util/error.hpp"
 
@@ -61,7 +62,7 @@ MatrixXd weight(const Node& n, Eigen::Index size, bool definite) {
     n.fail("expected " + dims(size, size) + " (a diagonal list or a full matrix), got " +
            dims(W.rows(), W.cols()));
   if ((W - W.transpose()).norm() > 1e-12 * (1.0 + W.norm())) n.fail("expected a symmetric matrix");
-  const double lo = Eigen::SelfAdjointEigenSolver<MatrixXd>(W).eigenvalues().minCoeff();
+  const double lo = control::eigSymmetric(W).minCoeff();
   const double tol = 1e-12 * (1.0 + W.norm());
   // Definite (R): relative to the weight's own size, with the absolute floor 1e-16 the Riccati
   // solvers are checked to (R = 1e-12, a cheap-control design, is accepted).

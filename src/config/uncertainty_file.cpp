@@ -1,6 +1,6 @@
 #include "config/uncertainty_file.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "config/node.hpp"
+#include "control/eig.hpp"
 #include "util/error.hpp"
 #include "util/format.hpp"
 
@@ -149,10 +150,10 @@ UncertaintyFile load(const Node& root) {
   Eigen::VectorXd d = u.covariance.diagonal().cwiseSqrt();
   for (Eigen::Index i = 0; i < d.size(); ++i) d[i] = d[i] > 0 ? 1.0 / d[i] : 0.0;
   const Eigen::MatrixXd R = d.asDiagonal() * u.covariance * d.asDiagonal();
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(R, Eigen::EigenvaluesOnly);
-  if (es.info() != Eigen::Success || es.eigenvalues().minCoeff() < -1e-9)
+  const control::SymmetricEigen es = control::eigSymmetricFull(R, false);
+  if (!es.ok || es.values.minCoeff() < -1e-9)
     cov.fail("expected a positive semi-definite matrix; the correlation matrix has eigenvalue " +
-             util::messageNumber(es.eigenvalues().minCoeff()));
+             util::messageNumber(es.values.minCoeff()));
 
   if (const auto s = root.optional("samples")) {
     if (!s->isSequence()) s->fail("expected a sequence of rows (one per re-fit)");
@@ -207,7 +208,9 @@ std::string uncertaintyFileYaml(const UncertaintyFile& u) {
   return f.str();
 }
 
-bool isSpeedMap(const std::string& name) { return findMap(name) != nullptr; }
+bool isSpeedMap(const std::string& name) {
+  return findMap(name) != nullptr;
+}
 
 AnyModel sampledModel(const AnyModel& nominal, const UncertaintyFile& u,
                       const std::vector<double>& values) {

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "control/c2d.hpp"
+#include "control/eig.hpp"
 
 namespace tras::control {
 namespace {
@@ -186,8 +187,8 @@ std::vector<Feature> features(const Model& m, double Ts) {
   std::vector<cd> roots;
   const Eigen::Index n = m.A.rows();
   if (n > 0) {
-    Eigen::EigenSolver<MatrixXd> es(m.A, false);
-    for (Eigen::Index i = 0; i < n; ++i) roots.push_back(es.eigenvalues()[i]);
+    const Eigen::VectorXcd ev = eig(m.A);
+    for (Eigen::Index i = 0; i < n; ++i) roots.push_back(ev[i]);
     if (m.B.cols() == 1 && m.C.rows() == 1) {
       // Zeros: finite generalised eigenvalues of ([A B; C D], [I 0; 0 0]).
       MatrixXd S(n + 1, n + 1), T = MatrixXd::Zero(n + 1, n + 1);
@@ -545,9 +546,9 @@ StepInfo stepinfo(const MatrixXd& A, const MatrixXd& B, const MatrixXd& C, const
   const Eigen::Index n = m.A.rows();
   double slowest = kInf, fastest = 0.0;
   if (n > 0) {
-    Eigen::EigenSolver<MatrixXd> es(m.A, false);
+    const Eigen::VectorXcd ev = eig(m.A);
     for (Eigen::Index i = 0; i < n; ++i) {
-      const cd p = es.eigenvalues()[i];
+      const cd p = ev[i];
       if (!(p.real() < 0.0)) return info;
       slowest = std::min(slowest, -p.real());
       fastest = std::max(fastest, std::abs(p));

@@ -4,8 +4,9 @@
 #include <cmath>
 #include <complex>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 
+#include "control/eig.hpp"
 #include "control/lqe.hpp"
 #include "control/place.hpp"
 
@@ -33,7 +34,7 @@ void checkSpec(const PlaneDesignSpec& s) {
         "plant matrices must be finite");
   check(s.Q.rows() == n && s.Q.cols() == n && s.Q.allFinite(), p, "Q must be finite n x n");
   check((s.Q - s.Q.transpose()).norm() <= 1e-12 * (1.0 + s.Q.norm()), p, "Q must be symmetric");
-  const Eigen::VectorXd qe = Eigen::SelfAdjointEigenSolver<MatrixXd>(s.Q).eigenvalues();
+  const Eigen::VectorXd qe = eigSymmetric(s.Q);
   check(qe.minCoeff() >= -1e-12 * (1.0 + s.Q.norm()), p, "Q must be positive semidefinite");
   check(std::isfinite(s.R) && s.R > 0.0, p, "R must be positive definite (R > 0)");
   check(s.integral == IntegralWeight::Paper || (std::isfinite(s.q_i) && s.q_i > 0.0), p,
@@ -180,7 +181,7 @@ PlaneDesign designPlane(const PlaneDesignSpec& spec) {
     d.K = r.Kx;
     d.Ke = r.Ke(0, 0);
     d.lqi_poles = r.poles;
-    d.plant_poles = Eigen::EigenSolver<MatrixXd>(A - B * d.K, false).eigenvalues();
+    d.plant_poles = eig(A - B * d.K);
     switch (spec.observer.kind) {
       case ObserverSpec::Kind::Factor:
       case ObserverSpec::Kind::Poles: {
@@ -197,7 +198,7 @@ PlaneDesign designPlane(const PlaneDesignSpec& spec) {
         d.L = lqe(A, MatrixXd(), C, spec.observer.Qn, spec.observer.Rn).L;
         break;
     }
-    d.observer_poles = Eigen::EigenSolver<MatrixXd>(A - d.L * C, false).eigenvalues();
+    d.observer_poles = eig(A - d.L * C);
     d.closed_loop = closedLoop(A, B, C, d.K, d.Ke, d.L);
     const SampledParts parts = sampleParts(A, B, C, d.L, spec.Ts);
     d.sampled = sampledClosedLoop(parts, C, d.K, d.Ke, spec.Ts);
@@ -213,10 +214,10 @@ PlaneDesign designPlane(const PlaneDesignSpec& spec) {
 PlaneAnalysis analyzePlane(const PlaneDesign& d) {
   PlaneAnalysis a;
   const LinearModel& cl = d.closed_loop;
-  const Eigen::VectorXcd e = Eigen::EigenSolver<MatrixXd>(cl.A, false).eigenvalues();
+  const Eigen::VectorXcd e = eig(cl.A);
   a.damp = damp(e);
   a.stable = allStable(e);
-  const Eigen::VectorXcd z = Eigen::EigenSolver<MatrixXd>(d.sampled.A, false).eigenvalues();
+  const Eigen::VectorXcd z = eig(d.sampled.A);
   a.damp_sampled = damp(z, d.sampled.Ts);
   a.spectral_radius = z.cwiseAbs().maxCoeff();
   a.sampled_stable = a.spectral_radius < 1.0;

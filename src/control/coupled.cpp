@@ -5,9 +5,10 @@
 #include <cmath>
 #include <string>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 
 #include "control/c2d.hpp"
+#include "control/eig.hpp"
 #include "control/lqe.hpp"
 #include "control/place.hpp"
 
@@ -27,7 +28,7 @@ bool symmetric(const MatrixXd& M) {
 }
 
 double minEig(const MatrixXd& M) {
-  return Eigen::SelfAdjointEigenSolver<MatrixXd>(M).eigenvalues().minCoeff();
+  return eigSymmetric(M).minCoeff();
 }
 
 void checkSpec(const CoupledDesignSpec& s) {
@@ -142,7 +143,7 @@ CoupledDesign designCoupled(const CoupledDesignSpec& spec) {
     d.K_aug.resize(2, n + 2);
     d.K_aug << d.K, -d.Ke;
     d.lqi_poles = r.poles;
-    d.plant_poles = Eigen::EigenSolver<MatrixXd>(A - B * d.K, false).eigenvalues();
+    d.plant_poles = eig(A - B * d.K);
     MatrixXd Lz;
     switch (spec.observer.kind) {
       case ObserverSpec::Kind::Factor:
@@ -166,15 +167,14 @@ CoupledDesign designCoupled(const CoupledDesignSpec& spec) {
       }
     }
     d.L = s.asDiagonal() * Lz * syi.asDiagonal();
-    d.observer_poles = Eigen::EigenSolver<MatrixXd>(A - d.L * C, false).eigenvalues();
+    d.observer_poles = eig(A - d.L * C);
     d.closed_loop = coupledClosedLoop(A, B, C, d.K, d.Ke, d.L);
     d.sampled = coupledSampledClosedLoop(A, B, C, d.K, d.Ke, d.L, spec.Ts);
   } catch (const DesignError& e) {
     throw DesignError(std::string("coupled: ") + e.what());
   }
   check(allStable(d.observer_poles), "observer A - L C is not stable");
-  d.spectral_radius =
-      Eigen::EigenSolver<MatrixXd>(d.sampled.A, false).eigenvalues().cwiseAbs().maxCoeff();
+  d.spectral_radius = eig(d.sampled.A).cwiseAbs().maxCoeff();
   check(d.spectral_radius < 1.0, "the sampled closed loop at Ts = " + std::to_string(spec.Ts) +
                                      " s is unstable (spectral radius " +
                                      std::to_string(d.spectral_radius) + ")");

@@ -10,6 +10,8 @@
 #include <tuple>
 #include <vector>
 
+#include "control/eig.hpp"
+
 namespace tras::control {
 namespace {
 
@@ -315,8 +317,7 @@ PlaceResult placeImpl(const MatrixXd& A, const MatrixXd& B, const VectorXcd& pol
   PlaceResult res;
   res.K = Z.triangularView<Eigen::Upper>().solve(U0.transpose() * (A - M));
   if (!res.K.allFinite()) fail(who, "gain is not finite");
-  Eigen::EigenSolver<MatrixXd> es(A - B * res.K, false);
-  res.poles = matchPoles(P.p, es.eigenvalues());
+  res.poles = matchPoles(P.p, eig(A - B * res.K));
   res.max_rel_pole_error = maxRelError(P.p, res.poles);
   return res;
 }
@@ -353,9 +354,10 @@ VectorXcd scaledPoles(const VectorXcd& eigs, double factor) {
 VectorXcd scaledEigenvalues(const MatrixXd& M, double factor) {
   if (M.rows() != M.cols() || M.size() == 0) fail("scaledEigenvalues", "matrix must be square");
   if (!M.allFinite()) fail("scaledEigenvalues", "matrix has non-finite entries");
-  Eigen::EigenSolver<MatrixXd> es(M, false);
-  if (es.info() != Eigen::Success) fail("scaledEigenvalues", "eigenvalue computation failed");
-  return scaledPoles(es.eigenvalues(), factor);
+  bool converged = false;
+  const Eigen::VectorXcd ev = eig(M, &converged);
+  if (!converged) fail("scaledEigenvalues", "eigenvalue computation failed");
+  return scaledPoles(ev, factor);
 }
 
 }  // namespace tras::control

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "control/eig.hpp"
+
 // LAPACK (Fortran) prototypes; LOGICAL is a 4-byte int with gfortran, trailing hidden string
 // lengths are size_t.
 extern "C" {
@@ -64,12 +66,12 @@ using Eigen::VectorXd;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kSymTol = 1e-10;  // relative asymmetry accepted in Q and R
 constexpr double kSolutionSymTol =
-    1e-5;                              // relative asymmetry accepted in the raw X (refined later)
-constexpr double kResidualTol = 1e-8;  // relative residual accepted for the computed X
-constexpr double kMarginTol = 1e-10;   // stability margin, relative to max(1, ||A||_F)
-constexpr int kRefineSteps = 3;        // max Newton refinement steps
+    1e-5;                               // relative asymmetry accepted in the raw X (refined later)
+constexpr double kResidualTol = 1e-8;   // relative residual accepted for the computed X
+constexpr double kMarginTol = 1e-10;    // stability margin, relative to max(1, ||A||_F)
+constexpr int kRefineSteps = 3;         // max Newton refinement steps
 constexpr double kRefineAbove = 1e-13;  // relative residual above which a Newton step is tried
-constexpr bool kBalance = true;        // diagonal balancing of the Hamiltonian / pencil
+constexpr bool kBalance = true;         // diagonal balancing of the Hamiltonian / pencil
 
 [[noreturn]] void fail(const char* who, const std::string& msg) {
   throw DesignError(std::string(who) + ": " + msg);
@@ -142,16 +144,14 @@ Problem validate(const char* who, const MatrixXd& A, const MatrixXd& B, const Ma
   p.R = sym(R);
   p.N = N.size() != 0 ? N : MatrixXd::Zero(n, m);
 
-  Eigen::SelfAdjointEigenSolver<MatrixXd> er(p.R, Eigen::EigenvaluesOnly);
-  const double rmax = er.eigenvalues().cwiseAbs().maxCoeff();
-  if (!(er.eigenvalues().minCoeff() > 100.0 * static_cast<double>(m) * kEps * rmax))
-    fail(who,
-         "R is not positive definite (min eigenvalue " + str(er.eigenvalues().minCoeff()) + ")");
-  Eigen::SelfAdjointEigenSolver<MatrixXd> eq(p.Q, Eigen::EigenvaluesOnly);
+  const VectorXd er = eigSymmetric(p.R);
+  const double rmax = er.cwiseAbs().maxCoeff();
+  if (!(er.minCoeff() > 100.0 * static_cast<double>(m) * kEps * rmax))
+    fail(who, "R is not positive definite (min eigenvalue " + str(er.minCoeff()) + ")");
+  const VectorXd eq = eigSymmetric(p.Q);
   const double psd_tol = 100.0 * static_cast<double>(n) * kEps;
-  if (eq.eigenvalues().minCoeff() < -psd_tol * eq.eigenvalues().cwiseAbs().maxCoeff())
-    fail(who, "Q is not positive semi-definite (min eigenvalue " +
-                  str(eq.eigenvalues().minCoeff()) + ")");
+  if (eq.minCoeff() < -psd_tol * eq.cwiseAbs().maxCoeff())
+    fail(who, "Q is not positive semi-definite (min eigenvalue " + str(eq.minCoeff()) + ")");
 
   Eigen::LLT<MatrixXd> rchol(p.R);
   const MatrixXd rinv_nt = rchol.solve(p.N.transpose());
@@ -160,8 +160,8 @@ Problem validate(const char* who, const MatrixXd& A, const MatrixXd& B, const Ma
   p.Qt = sym(p.Q - nrn);
   p.G = sym(p.B * rchol.solve(p.B.transpose()));
   if (N.size() != 0) {
-    Eigen::SelfAdjointEigenSolver<MatrixXd> eqt(p.Qt, Eigen::EigenvaluesOnly);
-    if (eqt.eigenvalues().minCoeff() < -psd_tol * (p.Q.norm() + nrn.norm()))
+    const VectorXd eqt = eigSymmetric(p.Qt);
+    if (eqt.minCoeff() < -psd_tol * (p.Q.norm() + nrn.norm()))
       fail(who, "the cost [Q N; N' R] is not positive semi-definite");
   }
   return p;
@@ -194,7 +194,7 @@ VectorXcd uncontrollableEigenvalues(const MatrixXd& A, const MatrixXd& B) {
   Eigen::HouseholderQR<MatrixXd> qr(V);
   const MatrixXd full = qr.householderQ() * MatrixXd::Identity(n, n);
   const MatrixXd Wc = full.rightCols(n - V.cols());
-  return Eigen::EigenSolver<MatrixXd>(Wc.transpose() * A * Wc, false).eigenvalues();
+  return eig(Wc.transpose() * A * Wc);
 }
 
 double margin(const MatrixXd& A) {
@@ -214,9 +214,9 @@ void checkStructure(const char* who, const Problem& p, bool discrete) {
            "(A, B) is not stabilisable: uncontrollable mode " + str(z) +
                (discrete ? " outside the open unit disc" : " not in the open left half plane"));
   }
-  Eigen::SelfAdjointEigenSolver<MatrixXd> es(p.Qt);
-  const VectorXd d = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
-  const MatrixXd sqrt_q = es.eigenvectors() * d.asDiagonal() * es.eigenvectors().transpose();
+  const SymmetricEigen es = eigSymmetricFull(p.Qt);
+  const VectorXd d = es.values.cwiseMax(0.0).cwiseSqrt();
+  const MatrixXd sqrt_q = es.vectors * d.asDiagonal() * es.vectors.transpose();
   for (const auto& z : uncontrollableEigenvalues(p.At.transpose(), sqrt_q)) {
     if (!isStable(z, discrete, margin(p.At)))
       fail(who, "(Q, A) is not detectable: mode " + str(z) +
@@ -306,7 +306,7 @@ RiccatiSolution finalize(const char* who, const Problem& p, const MatrixXd& X_ra
   const double marg = margin(p.A);
   MatrixXd X = sym(X_raw);
   Evaluation e = evaluate(p, X, discrete);
-  VectorXcd poles = Eigen::EigenSolver<MatrixXd>(e.Acl, false).eigenvalues();
+  VectorXcd poles = eig(e.Acl);
   // Refine only when the Schur/QZ solution is not already accurate to ~1e-13 (each step costs a
   // Lyapunov solve, which dominates the design time inside tuning campaigns).
   for (int it = 0; it < kRefineSteps && e.rel_residual > kRefineAbove; ++it) {
@@ -317,7 +317,7 @@ RiccatiSolution finalize(const char* who, const Problem& p, const MatrixXd& X_ra
     if (!(e1.rel_residual < 0.5 * e.rel_residual)) break;
     X = X1;
     e = std::move(e1);
-    poles = Eigen::EigenSolver<MatrixXd>(e.Acl, false).eigenvalues();
+    poles = eig(e.Acl);
   }
   for (const auto& z : poles) {
     if (!isStable(z, discrete, marg))

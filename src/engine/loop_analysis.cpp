@@ -1,10 +1,11 @@
 #include "engine/loop_analysis.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <algorithm>
 
 #include "control/analysis.hpp"
 #include "control/c2d.hpp"
+#include "control/eig.hpp"
 #include "model/linear.hpp"
 #include "model/trim.hpp"
 
@@ -12,7 +13,7 @@ namespace tras::engine {
 namespace {
 
 std::vector<std::complex<double>> eigs(const Eigen::MatrixXd& A) {
-  const Eigen::VectorXcd e = A.eigenvalues();
+  const Eigen::VectorXcd e = control::eig(A);
   return {e.data(), e.data() + e.size()};
 }
 

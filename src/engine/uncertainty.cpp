@@ -1,7 +1,6 @@
 #include "engine/uncertainty.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -9,6 +8,7 @@
 #include <numbers>
 
 #include "config/uncertainty_file.hpp"
+#include "control/eig.hpp"
 #include "util/error.hpp"
 
 namespace tras::engine {
@@ -63,8 +63,8 @@ Eigen::MatrixXd cholesky(const config::CampaignFile& c) {
                      "expected a positive definite matrix");
   // An uncertainty file's covariance may be only semi-definite (its reader checked that): a
   // square-root factor from the symmetric eigendecomposition, V·sqrt(max(Λ, 0)).
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(S);
-  return es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  const control::SymmetricEigen es = control::eigSymmetricFull(S);
+  return es.vectors * es.values.cwiseMax(0.0).cwiseSqrt().asDiagonal();
 }
 
 /// The values of draw m on one scenario's model.

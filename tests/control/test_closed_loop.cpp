@@ -10,6 +10,7 @@
 #include <string>
 
 #include "control/closed_loop.hpp"
+#include "control/eig.hpp"
 #include "oracle.hpp"
 
 namespace {
@@ -57,7 +58,7 @@ double matchError(const VectorXcd& a, const VectorXcd& b) {
 }
 
 VectorXcd eig(const MatrixXd& M) {
-  return Eigen::EigenSolver<MatrixXd>(M, false).eigenvalues();
+  return tras::control::eig(M);
 }
 
 void expectSeparation(const PlaneDesign& d) {

@@ -10,6 +10,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "control/coupled.hpp"
+#include "control/eig.hpp"
 #include "oracle.hpp"
 
 using namespace tras::control;
@@ -133,7 +134,7 @@ TEST(Coupled, StableLoopAndSeparationPrinciple) {
     Eigen::VectorXd t(14);
     t << d.state_scale, 1, 1, d.state_scale;
     const MatrixXd Acl = t.cwiseInverse().asDiagonal() * d.closed_loop.A * t.asDiagonal();
-    const auto cl = sorted(Eigen::EigenSolver<MatrixXd>(Acl, false).eigenvalues());
+    const auto cl = sorted(tras::control::eig(Acl));
     const auto sep = sorted(both);
     ASSERT_EQ(cl.size(), 14u);
     for (std::size_t i = 0; i < cl.size(); ++i)

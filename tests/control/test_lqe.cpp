@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "control/eig.hpp"
 #include "oracle.hpp"
 
 namespace tc = tras::control;
@@ -29,7 +30,7 @@ TEST(Lqe, ContinuousMatchesOctave) {
     EXPECT_LE(dp, orc::kTol);
     EXPECT_LE(orc::eigenDiff(r.poles, orc::complexOf(o.at(c + "/e"))), orc::kTol);
     const auto A = o.at(c + "/A"), C = o.at(c + "/C");
-    const Eigen::VectorXcd ev = Eigen::EigenSolver<MatrixXd>(A - r.L * C).eigenvalues();
+    const Eigen::VectorXcd ev = tras::control::eig(A - r.L * C);
     EXPECT_LE(orc::eigenDiff(r.poles, ev), 1e-10);
     for (const auto& z : r.poles) EXPECT_LT(z.real(), 0.0);
     worst = std::max({worst, dl, dp});

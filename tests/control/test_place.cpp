@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "control/eig.hpp"
 #include "control/place.hpp"
 #include "oracle.hpp"
 
@@ -100,8 +101,7 @@ TEST(Place, RandomSystemsMatchOctave) {
     const VectorXcd p = col(o.cplx(pre + "p"));
     const auto r = tras::control::place(A, B, p);
     // Closed-loop poles recomputed independently of the routine's own report.
-    Eigen::EigenSolver<MatrixXd> es(A - B * r.K, false);
-    const double ep = poleSetError(es.eigenvalues(), p);
+    const double ep = poleSetError(tras::control::eig(A - B * r.K), p);
     const double ep_octave = poleSetError(col(o.cplx(pre + "eig")), p);
     worst_p = std::max(worst_p, ep);
     worst_p_octave = std::max(worst_p_octave, ep_octave);

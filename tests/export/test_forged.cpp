@@ -12,6 +12,7 @@
 #include <functional>
 #include <string>
 
+#include "control/eig.hpp"
 #include "export/formats.hpp"
 #include "runtime/gain_file.hpp"
 #include "runtime_c/tras_runtime.h"
@@ -88,7 +89,7 @@ TEST(ForgedGainFile, EveryExportedFileLoadsAndTheRecomputedRadiusIsTheEngines) {
       const Eigen::MatrixXd M =
           Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(m, n,
                                                                                              n);
-      const double rho_eigen = M.eigenvalues().cwiseAbs().maxCoeff();
+      const double rho_eigen = tras::control::eig(M).cwiseAbs().maxCoeff();
       // Reference: Eigen in long double on the same matrix (64-bit mantissa).
       using MatL = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
       const MatL ML = M.cast<long double>();

@@ -2,18 +2,19 @@
 // against matrices with known eigenvalues; the closed-loop matrix against a direct simulation.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
 
+#include "control/eig.hpp"
 #include "runtime_c/tras_runtime.h"
 
 namespace {
 
 double eigenRadius(const Eigen::MatrixXd& a) {
-  return a.eigenvalues().cwiseAbs().maxCoeff();
+  return tras::control::eig(a).cwiseAbs().maxCoeff();
 }
 
 double cRadius(const Eigen::MatrixXd& a, int* status = nullptr) {
