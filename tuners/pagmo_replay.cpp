@@ -1,66 +1,59 @@
 #include "tuners/pagmo_replay.hpp"
 
+#include <dlfcn.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <map>
-#include <pagmo/algorithms/cmaes.hpp>
-#include <pagmo/algorithms/de.hpp>
-#include <pagmo/algorithms/de1220.hpp>
-#include <pagmo/algorithms/moead.hpp>
-#include <pagmo/algorithms/nsga2.hpp>
-#include <pagmo/algorithms/pso_gen.hpp>
-#include <pagmo/algorithms/sade.hpp>
-#include <pagmo/algorithms/sga.hpp>
-#include <pagmo/algorithms/xnes.hpp>
-#include <pagmo/population.hpp>
-#include <pagmo/problem.hpp>
+#include <mutex>
 #include <stdexcept>
 
 #include "tuners/detail.hpp"
+#include "tuners/pagmo_module.hpp"
 
 namespace tras::tuners::detail {
 
 namespace {
 
-/// Thrown by the capturing problem when a batch is complete (never leaves this file).
-struct BatchComplete {};
-
-/// What one replay reads and records; shared by every copy pagmo makes of the problem.
-struct Capture {
-  const std::vector<Point>* xs = nullptr;
-  const std::vector<std::vector<double>>* fs = nullptr;
-  std::size_t calls = 0;  // fitness evaluations so far in this replay
-  std::size_t want = 0;   // points to record beyond the known ones (0: validation run)
-  std::vector<Point> recorded;
-  std::string algorithm;
-};
-
-/// The pagmo problem: the box and the replayed/recorded fitness.
-struct CaptureProblem {
-  std::shared_ptr<Capture> c;
-  std::vector<double> lo, hi;
-  std::size_t nobj = 1;
-
-  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    Capture& s = *c;
-    const std::size_t k = s.calls++;
-    if (s.xs && k < s.xs->size()) {
-      if ((*s.xs)[k] != x)
-        throw std::logic_error("pagmo:" + s.algorithm + ": replayed point " + std::to_string(k) +
-                               " differs from the one handed out (not batch-deterministic)");
-      return (*s.fs)[k];
-    }
-    if (s.want > 0) {
-      s.recorded.push_back(x);
-      if (s.recorded.size() == s.want) throw BatchComplete{};
-    }
-    return pagmo::vector_double(nobj, 0.0);  // a placeholder no handed-out point depends on
+/// The module's entry point, loaded once (pagmo_module.hpp names the places tried).
+PagmoRunFn loadModule() {
+  static std::mutex mu;
+  static PagmoRunFn fn = nullptr;
+  const std::lock_guard<std::mutex> lock(mu);
+  if (fn) return fn;
+  std::vector<std::string> tried;
+  if (const char* env = std::getenv("TRAS_PAGMO_MODULE")) tried.emplace_back(env);
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    tried.push_back((exe.parent_path() / TRAS_PAGMO_MODULE_NAME).string());
+    tried.push_back((exe.parent_path() / ".." / "lib" / "tras" / TRAS_PAGMO_MODULE_NAME).string());
   }
-  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return {lo, hi}; }
-  pagmo::vector_double::size_type get_nobj() const { return nobj; }
-  std::string get_name() const { return "tras capture"; }
-};
+  tried.emplace_back(TRAS_PAGMO_MODULE_BUILD);
+  std::string why;
+  for (const std::string& path : tried) {
+    if (::access(path.c_str(), R_OK) != 0) continue;
+    void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+      why += std::string("; ") + ::dlerror();
+      continue;
+    }
+    if (void* sym = ::dlsym(h, kPagmoRunSymbol)) {
+      fn = reinterpret_cast<PagmoRunFn>(sym);
+      return fn;
+    }
+    why += "; " + path + ": no " + kPagmoRunSymbol;
+  }
+  std::string list;
+  for (const std::string& t : tried) list += (list.empty() ? "" : ", ") + t;
+  throw std::runtime_error("the pagmo tuners' module (" TRAS_PAGMO_MODULE_NAME
+                           ") could not be loaded; tried " +
+                           list + why);
+}
 
 unsigned fold(std::uint64_t s) {
   return static_cast<unsigned>(s ^ (s >> 32));
@@ -158,65 +151,17 @@ double pagmoFitness(double cost, double violation, double penalty) {
   return cost;
 }
 
-struct PagmoReplay::Impl {
-  std::string algorithm;
-  std::vector<double> lo, hi;
-  std::size_t nobj = 1, pop = 0, batch = 0;
-  unsigned gen = 1, pop_seed = 0, algo_seed = 0;
-  std::map<std::string, double> o;
-
-  pagmo::population evolve(pagmo::population p, unsigned g) const {
-    const auto u = [this](const char* k) { return static_cast<unsigned>(o.at(k)); };
-    const std::string& a = algorithm;
-    if (a == "cmaes")
-      return pagmo::cmaes(g, o.at("cc"), o.at("cs"), o.at("c1"), o.at("cmu"), o.at("sigma0"),
-                          o.at("ftol"), o.at("xtol"), false, true, algo_seed)
-          .evolve(p);
-    if (a == "xnes")
-      return pagmo::xnes(g, o.at("eta_mu"), o.at("eta_sigma"), o.at("eta_b"), o.at("sigma0"),
-                         o.at("ftol"), o.at("xtol"), false, true, algo_seed)
-          .evolve(p);
-    if (a == "de")
-      return pagmo::de(g, o.at("F"), o.at("CR"), u("variant"), o.at("ftol"), o.at("xtol"),
-                       algo_seed)
-          .evolve(p);
-    if (a == "sade")
-      return pagmo::sade(g, u("variant"), u("variant_adptv"), o.at("ftol"), o.at("xtol"), false,
-                         algo_seed)
-          .evolve(p);
-    if (a == "de1220")
-      return pagmo::de1220(g, pagmo::de1220_statics<void>::allowed_variants, u("variant_adptv"),
-                           o.at("ftol"), o.at("xtol"), false, algo_seed)
-          .evolve(p);
-    if (a == "pso_gen")
-      return pagmo::pso_gen(g, o.at("omega"), o.at("eta1"), o.at("eta2"), o.at("max_vel"),
-                            u("variant"), u("neighb_type"), u("neighb_param"), false, algo_seed)
-          .evolve(p);
-    if (a == "sga")
-      return pagmo::sga(g, o.at("cr"), o.at("eta_c"), o.at("m"), o.at("param_m"), u("param_s"),
-                        "exponential", "polynomial", "tournament", algo_seed)
-          .evolve(p);
-    if (a == "nsga2")
-      return pagmo::nsga2(g, o.at("cr"), o.at("eta_c"), o.at("m"), o.at("eta_m"), algo_seed)
-          .evolve(p);
-    return pagmo::moead(g, nobj == 2 ? "grid" : "low discrepancy", "tchebycheff", u("neighbours"),
-                        o.at("CR"), o.at("F"), o.at("eta_m"), o.at("realb"), u("limit"),
-                        o.at("preserve_diversity") != 0, algo_seed)
-        .evolve(p);
-  }
+struct PagmoReplay::Impl : PagmoSetup {
+  std::size_t batch = 0;
+  unsigned gen = 1;
+  PagmoRunFn module = nullptr;
 
   /// One run from scratch: replays (xs, fs), records up to `want` new points.
   std::vector<Point> run(const std::vector<Point>* xs, const std::vector<std::vector<double>>* fs,
                          std::size_t want, unsigned generations) const {
-    auto cap = std::make_shared<Capture>();
-    cap->xs = xs, cap->fs = fs, cap->want = want, cap->algorithm = algorithm;
-    const pagmo::problem prob(CaptureProblem{cap, lo, hi, nobj});
-    try {
-      pagmo::population p(prob, pop, pop_seed);
-      (void)evolve(std::move(p), generations);
-    } catch (const BatchComplete&) {
-    }
-    return std::move(cap->recorded);
+    std::vector<Point> out;
+    module(*this, xs, fs, want, generations, out);
+    return out;
   }
 };
 
@@ -224,6 +169,7 @@ PagmoReplay::PagmoReplay(const std::string& algorithm, const Box& box, std::size
                          const Settings& settings)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
+  m.module = loadModule();
   m.algorithm = algorithm;
   m.lo = box.lower(), m.hi = box.upper();
   m.nobj = objectives;
