@@ -2,16 +2,16 @@
 // Parallel evaluation of a batch of candidates × scenarios (TBB), and the hook that spreads it
 // over processes (src/cluster installs one under MPI; the engine knows no MPI).
 //
-// Two stages, each a tbb::parallel_for over flat indices inside a tbb::task_arena with the
-// requested thread count: the designs (one per candidate; a plane every candidate shares, the
-// fixed plane of a decoupled phase, once per batch: engine/shared_designs.hpp), then the runs
-// (candidate i, scenario j at index i·S + j), in groups of up to laneWidth() candidates on one
-// scenario through engine::evaluateLanes (SIMD lanes; a lane equals the one-by-one run bit for
-// bit), the groups spread over the threads. Every result is written to its own slot and every
-// evaluation is a pure function of its inputs, so the outcome is bit-identical for any thread count
-// and equal to a serial scoreCandidate() loop. A slice [begin, end) of the runs is the same
-// computation on a part of the indices: slices evaluated anywhere and assembled in index order
-// give the same scores as one evaluateBatch.
+// One tbb::parallel_for inside a tbb::task_arena with the requested thread count, over groups of
+// up to laneWidth() candidates on one scenario (candidate i, scenario j at flat index i·S + j):
+// a group designs its members (each candidate once, on first need; a plane every candidate
+// shares, the fixed plane of a decoupled phase, once per batch: engine/shared_designs.hpp) and
+// runs them through engine::evaluateLanes (SIMD lanes; a lane equals the one-by-one run bit for
+// bit). When the groups are few they are cut per thread (balance). Every result is written to
+// its own slot and every evaluation is a pure function of its inputs, so the outcome is
+// bit-identical for any thread count and grouping and equal to a serial scoreCandidate() loop.
+// A slice [begin, end) of the runs is the same computation on a part of the indices: slices
+// evaluated anywhere and assembled in index order give the same scores as one evaluateBatch.
 #include <functional>
 #include <utility>
 #include <vector>
