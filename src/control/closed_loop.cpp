@@ -163,7 +163,7 @@ LinearModel loopAtPlantInput(const MatrixXd& A, const MatrixXd& B, const MatrixX
   return sampledLoop(sampleParts(A, B, C, L, Ts), C, K, Ke, Ts);
 }
 
-PlaneDesign designPlane(const PlaneDesignSpec& spec) {
+PlaneDesign designPlane(const PlaneDesignSpec& spec, DesignParts parts) {
   checkSpec(spec);
   const std::string& p = spec.plane;
   const MatrixXd& A = spec.A;
@@ -198,11 +198,18 @@ PlaneDesign designPlane(const PlaneDesignSpec& spec) {
         break;
     }
     d.observer_poles = Eigen::EigenSolver<MatrixXd>(A - d.L * C, false).eigenvalues();
-    d.closed_loop = closedLoop(A, B, C, d.K, d.Ke, d.L);
-    const SampledParts parts = sampleParts(A, B, C, d.L, spec.Ts);
-    d.sampled = sampledClosedLoop(parts, C, d.K, d.Ke, spec.Ts);
-    d.loop = loopAtPlantInput(A, B, C, d.K, d.Ke, d.L);
-    d.sampled_loop = sampledLoop(parts, C, d.K, d.Ke, spec.Ts);
+    // The loops cannot throw but in sampleParts' c2d, on a non-finite (scaled) matrix: only
+    // then does the gains-only design compute them (for the same error).
+    const bool gains_only = parts == DesignParts::Gains && ((A - d.L * C) * spec.Ts).allFinite() &&
+                            (A * spec.Ts).allFinite() && (B * spec.Ts).allFinite() &&
+                            (d.L * spec.Ts).allFinite();
+    if (!gains_only) {
+      d.closed_loop = closedLoop(A, B, C, d.K, d.Ke, d.L);
+      const SampledParts sp = sampleParts(A, B, C, d.L, spec.Ts);
+      d.sampled = sampledClosedLoop(sp, C, d.K, d.Ke, spec.Ts);
+      d.loop = loopAtPlantInput(A, B, C, d.K, d.Ke, d.L);
+      d.sampled_loop = sampledLoop(sp, C, d.K, d.Ke, spec.Ts);
+    }
   } catch (const DesignError& e) {
     throw DesignError(p + " plane: " + e.what());
   }

@@ -68,10 +68,15 @@ struct PlaneDesign {
   LinearModel sampled_loop;         ///< Same for the sampled controller.
 };
 
+/// What designPlane computes: everything, or the gains only (K, K_e, L and the poles, what a
+/// tuning run simulates; closed_loop, sampled, loop and sampled_loop left empty). The gains, and
+/// which spec fails with which message, are the same bits either way.
+enum class DesignParts { All, Gains };
+
 /// Designs one plane: K, K_e by lqi on (A, B, C(0,:)) with augmentedQ(Q, integral, q_i), then L,
 /// then the loops. Every failure (bad sizes, R ≤ 0, unstabilisable, unobservable, ...) is a
 /// DesignError whose message starts with "<plane> plane: ".
-PlaneDesign designPlane(const PlaneDesignSpec& spec);
+PlaneDesign designPlane(const PlaneDesignSpec& spec, DesignParts parts = DesignParts::All);
 
 /// Eq. 28: [[A, B K_e, −B K], [−C1, 0, 0], [L C, B K_e, A − L C − B K]], B = [0; 1; 0],
 /// C = [C1, 0, 0] (C1 the angle row).

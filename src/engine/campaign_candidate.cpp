@@ -159,7 +159,7 @@ std::optional<AnyController> designCandidate(const ControllerSpec& c, std::strin
       if (failure) *failure = "invalid CCPIDC gains (non-finite, tf < 0 or Ts*Kb >= 2)";
       return std::nullopt;
     }
-    return buildController(c, false, shared).controller;
+    return buildController(c, false, shared, control::DesignParts::Gains).controller;
   });
 }
 

@@ -1,5 +1,7 @@
 #include "engine/controller.hpp"
 
+#include <array>
+
 #include "control/c2d.hpp"
 #include "control/design_error.hpp"
 #include "engine/shared_designs.hpp"
@@ -85,30 +87,37 @@ void buildCoupled(const ControllerSpec& s, BuiltController& out, bool with_block
 }
 
 void buildDecoupled(const ControllerSpec& s, BuiltController& out, bool with_blocks,
-                    const SharedDesigns* shared) {
+                    const SharedDesigns* shared, control::DesignParts parts) {
   if (s.planes.size() != 2)
     throw BuildError("design", "expected a horizontal and a vertical plane");
+  std::array<const control::PlaneDesign*, 2> d{};
+  out.designs.reserve(2);  // d points into it
   for (std::size_t j = 0; j < s.planes.size(); ++j) {
     const PlaneSpec& p = s.planes[j];
-    if (const control::PlaneDesign* d = shared ? shared->plane(s, j) : nullptr) {
-      out.designs.push_back(*d);
-      continue;
+    if (const control::PlaneDesign* sd = shared ? shared->plane(s, j) : nullptr) {
+      if (parts == control::DesignParts::Gains) {
+        d[j] = sd;
+        continue;
+      }
+      out.designs.push_back(*sd);
+    } else {
+      try {
+        out.designs.push_back(control::designPlane(p.design, parts));
+      } catch (const control::DesignError& e) {
+        throw BuildError(p.key, std::string("design failed: ") + e.what());
+      }
     }
-    try {
-      out.designs.push_back(control::designPlane(p.design));
-    } catch (const control::DesignError& e) {
-      throw BuildError(p.key, std::string("design failed: ") + e.what());
-    }
+    d[j] = &out.designs.back();
   }
-  const auto& d = out.designs;
-  const int nyh = static_cast<int>(d[0].spec.C.rows()), nyv = static_cast<int>(d[1].spec.C.rows());
+  const int nyh = static_cast<int>(d[0]->spec.C.rows()),
+            nyv = static_cast<int>(d[1]->spec.C.rows());
   if ((nyh != 1 && nyh != 2) || (nyv != 1 && nyv != 2))
     throw BuildError("design", "expected 1 or 2 measured outputs per plane");
   const PlaneSpec &h = s.planes[0], &v = s.planes[1];
   // Horizontal first, then vertical (the order of the blocks).
   const auto both = [&]<int NYH, int NYV>() {
-    const auto gh = planeGains<NYH>(d[0], h, s.Ts, out, with_blocks);
-    const auto gv = planeGains<NYV>(d[1], v, s.Ts, out, with_blocks);
+    const auto gh = planeGains<NYH>(*d[0], h, s.Ts, out, with_blocks);
+    const auto gv = planeGains<NYV>(*d[1], v, s.Ts, out, with_blocks);
     out.controller = sim::DecoupledDilqrc<NYH, NYV>(gh, gv);
   };
   if (nyh == 1 && nyv == 1)
@@ -124,13 +133,13 @@ void buildDecoupled(const ControllerSpec& s, BuiltController& out, bool with_blo
 }  // namespace
 
 BuiltController buildController(const ControllerSpec& s, bool with_blocks,
-                                const SharedDesigns* shared) {
+                                const SharedDesigns* shared, control::DesignParts parts) {
   BuiltController out{sim::CcpidcController(s.ccpidc), {}, std::nullopt, {}};
   if (s.kind == ControllerSpec::Kind::Ccpidc) return out;
   if (s.coupled)
     buildCoupled(s, out, with_blocks);
   else
-    buildDecoupled(s, out, with_blocks, shared);
+    buildDecoupled(s, out, with_blocks, shared, parts);
   return out;
 }
 

@@ -47,8 +47,11 @@ class BuildError : public std::runtime_error {
 
 /// Designs and builds; throws BuildError. The CCPIDC gains are taken as they are. A plane
 /// `shared` holds (engine/shared_designs.hpp) is copied from there instead of designed again.
+/// parts = Gains (a tuning run: the controller only): the planes designed without their loops
+/// (control::DesignParts), a shared plane not copied into `designs`; the controller is the same.
 BuiltController buildController(const ControllerSpec& s, bool with_blocks = false,
-                                const SharedDesigns* shared = nullptr);
+                                const SharedDesigns* shared = nullptr,
+                                control::DesignParts parts = control::DesignParts::All);
 /// Same for a controller file; a BuildError becomes an InputError naming the design file and
 /// the plane (or the controller file for an unsupported shape).
 BuiltController buildController(const config::ControllerFile& c, bool with_blocks = false);
