@@ -71,10 +71,15 @@ void check(int rc, const char* what) {
 
 using Clock = std::chrono::steady_clock;
 
-/// Waits for a message without spinning a core (probe, then sleep up to 1 ms); a SIGTERM
-/// (the launcher ending the job) is a RankLost, and so is `deadline` passing (a hung worker).
+/// Waits for a message: probes, yielding the core, for the first kSpin (a batch's reply or the
+/// next batch usually comes within it: a sleep would add its own length to every batch), then
+/// probes and sleeps 20 µs doubling to 1 ms (an idle rank leaves the core to the ranks that
+/// compute). A SIGTERM (the launcher ending the job) is a RankLost, and so is `deadline` passing
+/// (a hung worker).
 MPI_Status waitFor(int source, int tag, bool watch_term,
                    Clock::time_point deadline = Clock::time_point::max(), double waited_for = 0) {
+  constexpr auto kSpin = std::chrono::milliseconds(5);
+  const Clock::time_point spin_until = Clock::now() + kSpin;
   auto pause = std::chrono::microseconds(20);
   for (;;) {
     int flag = 0;
@@ -94,6 +99,10 @@ MPI_Status waitFor(int source, int tag, bool watch_term,
                     "the batch (hung?); the job is aborted",
                     source, waited_for);
       throw RankLost(b);
+    }
+    if (Clock::now() < spin_until) {
+      std::this_thread::yield();
+      continue;
     }
     std::this_thread::sleep_for(pause);
     pause = std::min(pause * 2, std::chrono::microseconds(1000));
