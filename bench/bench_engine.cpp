@@ -58,6 +58,18 @@ void BM_DesignOnly(benchmark::State& st) {
 }
 BENCHMARK(BM_DesignOnly)->Unit(benchmark::kMicrosecond);
 
+// Both planes from a spec: Arg 0 everything (control::DesignParts::All), 1 the gains a tuning
+// run needs (DesignParts::Gains: no loop models).
+void BM_DesignParts(benchmark::State& st) {
+  const engine::ControllerSpec spec = engine::controllerSpec(fixture().c);
+  const auto parts = st.range(0) ? control::DesignParts::Gains : control::DesignParts::All;
+  for (auto _ : st) {
+    const engine::BuiltController bc = engine::buildController(spec, false, nullptr, parts);
+    benchmark::DoNotOptimize(&bc);
+  }
+}
+BENCHMARK(BM_DesignParts)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 // The closed-loop simulation alone: prebuilt inputs, controller and trace storage reserved by
 // runClosedLoop; allocations counted per run (they do not grow with the run length).
 void BM_ClosedLoopSimulation(benchmark::State& st) {
