@@ -112,6 +112,69 @@ class Lanes {
     for (double& x : v) x = base[static_cast<std::size_t>(x)];
     return load(v);
   }
+  /// Lane l of out[k] = rows[l][k] for k < 5: five columns of W records (each 64-byte aligned,
+  /// 8 doubles) by W plain loads and a transposition in registers (no gather instructions).
+  TRAS_ALWAYS_INLINE static void fromRecords(const double* const* rows, Lanes (&out)[5]) {
+#if defined(__AVX512F__)
+    if constexpr (W == 8) {
+      __m512d r[8];
+      for (int l = 0; l < 8; ++l) r[l] = _mm512_load_pd(rows[l]);
+      // Pairs of records: [w w cs cs ts ts . .] and [c c t t . . . .].
+      __m512d e[4], o[4];
+      for (int p = 0; p < 4; ++p)
+        e[p] = _mm512_unpacklo_pd(r[2 * p], r[2 * p + 1]),
+        o[p] = _mm512_unpackhi_pd(r[2 * p], r[2 * p + 1]);
+      const __m512i lo = _mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0);
+      const __m512i hi = _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4);
+      // Quads: [w x4 cs x4], [ts x4 . x4], [c x4 t x4] of records 0-3 and 4-7.
+      const __m512d wcs0 = _mm512_permutex2var_pd(e[0], lo, e[1]);
+      const __m512d wcs1 = _mm512_permutex2var_pd(e[2], lo, e[3]);
+      const __m512d ts0 = _mm512_permutex2var_pd(e[0], hi, e[1]);
+      const __m512d ts1 = _mm512_permutex2var_pd(e[2], hi, e[3]);
+      const __m512d ct0 = _mm512_permutex2var_pd(o[0], lo, o[1]);
+      const __m512d ct1 = _mm512_permutex2var_pd(o[2], lo, o[3]);
+      out[0] = Batch(_mm512_shuffle_f64x2(wcs0, wcs1, 0x44));
+      out[1] = Batch(_mm512_shuffle_f64x2(ct0, ct1, 0x44));
+      out[2] = Batch(_mm512_shuffle_f64x2(wcs0, wcs1, 0xEE));
+      out[3] = Batch(_mm512_shuffle_f64x2(ct0, ct1, 0xEE));
+      out[4] = Batch(_mm512_shuffle_f64x2(ts0, ts1, 0x44));
+      return;
+    }
+#endif
+#if defined(__AVX2__)
+    if constexpr (W == 4) {
+      __m256d e[2], o[2];
+      __m128d t[2];
+      for (int p = 0; p < 2; ++p) {
+        const __m256d a = _mm256_load_pd(rows[2 * p]), b = _mm256_load_pd(rows[2 * p + 1]);
+        e[p] = _mm256_unpacklo_pd(a, b);  // [w w cs cs]
+        o[p] = _mm256_unpackhi_pd(a, b);  // [c c t t]
+        t[p] = _mm_unpacklo_pd(_mm_load_pd(rows[2 * p] + 4), _mm_load_pd(rows[2 * p + 1] + 4));
+      }
+      out[0] = Batch(_mm256_permute2f128_pd(e[0], e[1], 0x20));
+      out[1] = Batch(_mm256_permute2f128_pd(o[0], o[1], 0x20));
+      out[2] = Batch(_mm256_permute2f128_pd(e[0], e[1], 0x31));
+      out[3] = Batch(_mm256_permute2f128_pd(o[0], o[1], 0x31));
+      out[4] = Batch(_mm256_insertf128_pd(_mm256_castpd128_pd256(t[0]), t[1], 1));
+      return;
+    }
+#endif
+#if defined(__SSE2__)
+    if constexpr (W == 2) {
+      for (int k = 0; k < 6; k += 2) {
+        const __m128d a = _mm_load_pd(rows[0] + k), b = _mm_load_pd(rows[1] + k);
+        out[k] = Batch(_mm_unpacklo_pd(a, b));
+        if (k + 1 < 5) out[k + 1] = Batch(_mm_unpackhi_pd(a, b));
+      }
+      return;
+    }
+#endif
+    alignas(64) double v[W];
+    for (int k = 0; k < 5; ++k) {
+      for (int l = 0; l < W; ++l) v[l] = rows[l][k];
+      out[k] = load(v);
+    }
+  }
   /// 0, 1, ..., W - 1.
   TRAS_ALWAYS_INLINE static Lanes iota() {
     alignas(64) double v[W];

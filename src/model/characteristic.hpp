@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <utility>
@@ -97,6 +98,8 @@ class Characteristic {
   TRAS_ALWAYS_INLINE Values bothLanes(const T& w) const {
     constexpr int W = T::kLaneWidth;
     if (kind_ == Kind::Table) {
+      if (!direct_.empty()) [[likely]]
+        return bothDirect(w);
       if constexpr (W <= 2) {  // without gather instructions: lane by lane
         alignas(64) double wl[W], s0[W], c0[W], cs[W], t0[W], ts[W];
         w.store(wl);
@@ -203,7 +206,10 @@ class Characteristic {
       const auto it = std::upper_bound(speed_.begin(), speed_.end(), lo);
       bucket_[b] = static_cast<int>(std::max<std::ptrdiff_t>((it - speed_.begin()) - 1, 0));
     }
-    if constexpr (LaneScalar<T>) bucket_d_.assign(bucket_.begin(), bucket_.end());
+    if constexpr (LaneScalar<T>) {
+      bucket_d_.assign(bucket_.begin(), bucket_.end());
+      fillDirect();
+    }
   }
 
   /// The table segment i with speed_[i] <= wv < speed_[i + 1], clamped to [0, n - 2] (the
@@ -321,6 +327,100 @@ class Characteristic {
       }
     }
   }
+
+  // ---- Lanes only: the direct table lookup (bothDirect) --------------------------------------
+  // Buckets fine enough that each holds at most one interior breakpoint: a lane's segment is
+  // the bucket's base + (w >= the bucket's breakpoint), with no walk; the segment's speed and
+  // values sit in one 64-byte record, loaded per lane and transposed (no gathers).
+
+  /// One table segment i: speed_[i], control, control slope, thrust, thrust slope (lane 0's:
+  /// used only when every lane holds the same table).
+  struct alignas(64) SegmentRecord {
+    double w, c, cs, t, ts, pad[3];
+  };
+  /// A bucket: the segments of interior breakpoints in the buckets below it (base) and its own
+  /// interior breakpoint (split; NaN when it has none).
+  struct BucketSplit {
+    double split;
+    std::int32_t base, pad;
+  };
+  static constexpr std::size_t kMaxDirectBuckets = 4096;
+
+  /// The bucket of speed w as bothDirect finds it: clamp((w - w0) * inv_h, 0, top) truncated
+  /// (NaN: the top bucket); monotone in w.
+  static double directBucket(double w, double w0, double inv_h, double top) {
+    const double f = (w - w0) * inv_h;
+    const double g = f < top ? f : top;
+    return 0.0 < g ? g : 0.0;
+  }
+
+  /// Builds direct_ and records_ (left empty: a table too fine for kMaxDirectBuckets, or lanes
+  /// holding different tables; bothLanes then walks). Segment i = the number of interior
+  /// breakpoints s_k <= w; a breakpoint in a bucket below w's is below w (the bucket is
+  /// monotone in w), one in a bucket above is above, and one in w's bucket is its split.
+  void fillDirect() {
+    direct_.clear();
+    records_.clear();
+    const std::size_t n = speed_.size();
+    if (n < 2) return;
+    for (std::size_t i = 0; i < n; ++i)
+      for (int l = 1; l < T::kLaneWidth; ++l)
+        if (!(control_[i].lane(l) == control_[i].lane(0)) ||
+            !(thrust_[i].lane(l) == thrust_[i].lane(0)))
+          return;
+    for (std::size_t nb = 4 * (n - 1); nb <= kMaxDirectBuckets; nb *= 2) {
+      const double w0 = speed_.front(), inv_h = static_cast<double>(nb) / (speed_.back() - w0);
+      const double top = static_cast<double>(nb);
+      std::vector<BucketSplit> d(nb + 1,
+                                 BucketSplit{std::numeric_limits<double>::quiet_NaN(), 0, 0});
+      bool fits = true;
+      for (std::size_t k = 1; k + 1 < n && fits; ++k) {
+        BucketSplit& b = d[static_cast<std::size_t>(directBucket(speed_[k], w0, inv_h, top))];
+        fits = std::isnan(b.split);
+        b.split = speed_[k];
+      }
+      if (!fits) continue;
+      std::int32_t below = 0;
+      for (BucketSplit& b : d) {
+        b.base = below;
+        if (!std::isnan(b.split)) ++below;
+      }
+      direct_ = std::move(d);
+      direct_w0_ = w0, direct_inv_h_ = inv_h, direct_top_ = top;
+      records_.resize(n - 1);
+      for (std::size_t i = 0; i + 1 < n; ++i)
+        records_[i] = {speed_[i],          control_[i].lane(0),      control_slope_[i].lane(0),
+                       thrust_[i].lane(0), thrust_slope_[i].lane(0), {0, 0, 0}};
+      return;
+    }
+  }
+
+  /// bothScalar's table branch on every lane through direct_ and records_: the same segment
+  /// as segment() for every w but NaN (whose values are NaN in any segment, with w's bits).
+  TRAS_ALWAYS_INLINE Values bothDirect(const T& w) const {
+    constexpr int W = T::kLaneWidth;
+    const T top(direct_top_), zero(0.0);
+    const T f = (w - T(direct_w0_)) * T(direct_inv_h_);
+    const T g = select(f < top, f, top);
+    const T b = select(zero < g, g, zero);
+    alignas(64) double wl[W], bl[W];
+    w.store(wl), b.store(bl);
+    const double* rows[W];
+    for (int l = 0; l < W; ++l) {
+      const BucketSplit& s = direct_[static_cast<std::size_t>(bl[l])];
+      const std::int32_t i = s.base + (wl[l] >= s.split ? 1 : 0);
+      rows[l] = &records_[static_cast<std::size_t>(i)].w;
+    }
+    T r[5];
+    T::fromRecords(rows, r);
+    const T dw = w - r[0];
+    return {r[1] + dw * r[2], r[3] + dw * r[4]};
+  }
+
+  std::vector<BucketSplit> direct_;
+  std::vector<SegmentRecord> records_;
+  double direct_w0_ = 0.0, direct_inv_h_ = 0.0, direct_top_ = 0.0;
+  // ---- end of the lanes-only block ------------------------------------------------------------
 
   static constexpr std::size_t kFixed = 8;
 
