@@ -277,13 +277,22 @@ class Lanes {
   Batch b_;
 };
 
-/// std::round per lane (half away from zero; rare path: quantisation).
+/// std::round per lane (half away from zero; quantisation). W >= 4: t = trunc a (the sign of
+/// zero kept), then t + sign(a) where |a - t| >= 0.5 (a - t is exact); NaN and inf stay as
+/// they are. W = 2 (SSE2 has no trunc that keeps -0): libm per lane.
 template <int W>
-Lanes<W> round(const Lanes<W>& a) {
-  alignas(64) double v[W];
-  a.store(v);
-  for (double& x : v) x = std::round(x);
-  return Lanes<W>::load(v);
+TRAS_ALWAYS_INLINE Lanes<W> round(const Lanes<W>& a) {
+  using L = Lanes<W>;
+  if constexpr (W >= 4) {
+    const L t = xsimd::trunc(a.batch());
+    const L one = select(a < L(0.0), L(-1.0), L(1.0));
+    return select(abs(a - t) >= L(0.5), t + one, t);
+  } else {
+    alignas(64) double v[W];
+    a.store(v);
+    for (double& x : v) x = std::round(x);
+    return L::load(v);
+  }
 }
 
 namespace detail {

@@ -346,6 +346,11 @@ class Characteristic {
   };
   static constexpr std::size_t kMaxDirectBuckets = 4096;
 
+ public:
+  /// Lanes: whether bothLanes finds a table's segments by the direct lookup (else the walk).
+  bool directLookup() const { return !direct_.empty(); }
+
+ private:
   /// The bucket of speed w as bothDirect finds it: clamp((w - w0) * inv_h, 0, top) truncated
   /// (NaN: the top bucket); monotone in w.
   static double directBucket(double w, double w0, double inv_h, double top) {

@@ -19,6 +19,7 @@ struct Probe {
   const double* a = nullptr;  ///< sinCos arguments, one per point
   double* s = nullptr;
   double* c = nullptr;
+  double* r = nullptr;  ///< round(a) per point (the quantisation's rounding)
 };
 
 void probe2(const Probe& p);

@@ -38,6 +38,7 @@ void probeModel(const Model& md, const Probe& p) {
     L s, c;
     sinCos(a, s, c);
     s.store(p.s + g), c.store(p.c + g);
+    round(a).store(p.r + g);
   }
 }
 

@@ -1,7 +1,8 @@
 // The model code on SIMD lanes against the double code, bit for bit, at every width this CPU
 // runs: the derivative (gates included), the projection (states and LimitFlag bits) and
-// sinCos, on random states including states at and beyond the end stops and rotor bounds,
-// table breakpoints, NaN and arguments beyond the reduced range.
+// sinCos and round, on random states including states at and beyond the end stops and rotor
+// bounds, table breakpoints and their neighbours, NaN and arguments beyond the reduced range;
+// tables through the direct lookup and through the walk (a table too fine for its buckets).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 
 #include "config/model_file.hpp"
 #include "lanes/kernel.hpp"
+#include "lanes/lanes.hpp"
 #include "model/trig.hpp"
 #include "tests/lanes/probe.hpp"
 
@@ -38,7 +40,12 @@ void points(const Model& m, int n, std::vector<double>& x, std::vector<double>& 
   auto rotor = [&](const model::Characteristic<double>& c, double scale, int k) {
     if (c.kind() == model::Characteristic<double>::Kind::Table) {
       const auto& w = c.speeds();
-      if (k % 3 == 0) return scale * w[static_cast<std::size_t>(rng() % w.size())];
+      if (k % 3 == 0) {  // a breakpoint or one of its neighbours
+        const double b = w[static_cast<std::size_t>(rng() % w.size())];
+        const double inf = std::numeric_limits<double>::infinity();
+        const int side = static_cast<int>(rng() % 3);
+        return scale * (side == 0 ? b : std::nextafter(b, side == 1 ? -inf : inf));
+      }
       return scale * (w.front() + (w.back() - w.front()) * (1.3 * U(rng)));
     }
     if (k % 4 == 0) return scale * c.speedMin();
@@ -61,6 +68,8 @@ void points(const Model& m, int n, std::vector<double>& x, std::vector<double>& 
     p[5] = rotor(main, one[5], k + 3);
     u[2 * k] = 1.2 * U(rng), u[2 * k + 1] = 1.2 * U(rng);
     a[k] = k % 7 == 0 ? (k / 7) * 0.7853981633974483 : 10.0 * U(rng);
+    if (k % 11 == 0) a[k] = 0.5 * (k / 11) - 12.0;  // halves: round's ties, +-0.5, -0.0
+    if (k % 13 == 0) a[k] = std::nextafter(0.5 * (k / 13) - 9.0, k % 2 ? -1e300 : 1e300);
   }
   // Specials: NaN and inf in states and arguments, arguments beyond the reduced range.
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -75,7 +84,7 @@ void checkModel(const Model& m, const char* what) {
   std::vector<double> x, u, a;
   points(m, n, x, u, a);
   // The double reference.
-  std::vector<double> dx(6 * n), xp(6 * n), s(n), c(n);
+  std::vector<double> dx(6 * n), xp(6 * n), s(n), c(n), r(n);
   std::vector<unsigned> flags(n);
   for (int k = 0; k < n; ++k) {
     model::State<double> xs;
@@ -85,12 +94,13 @@ void checkModel(const Model& m, const char* what) {
     flags[k] = m.project(xs);
     for (int i = 0; i < 6; ++i) dx[6 * k + i] = d[i], xp[6 * k + i] = xs[i];
     model::sinCos(a[k], s[k], c[k]);
+    r[k] = std::round(a[k]);
   }
   int widths = 0;
   for (int w : {2, 4, 8}) {
     if (!lanes::widthRuns(w)) continue;
     ++widths;
-    std::vector<double> ldx(6 * n), lxp(6 * n), ls(n), lc(n);
+    std::vector<double> ldx(6 * n), lxp(6 * n), ls(n), lc(n), lr(n);
     std::vector<unsigned> lflags(n);
     lanes::test::Probe p;
     if constexpr (std::is_same_v<Model, model::PaperModel<double>>)
@@ -99,6 +109,7 @@ void checkModel(const Model& m, const char* what) {
       p.inteco = &m;
     p.count = n, p.x = x.data(), p.u = u.data(), p.dx = ldx.data(), p.xp = lxp.data();
     p.flags = lflags.data(), p.a = a.data(), p.s = ls.data(), p.c = lc.data();
+    p.r = lr.data();
     if (w == 2) lanes::test::probe2(p);
     if (w == 4) lanes::test::probe4(p);
     if (w == 8) lanes::test::probe8(p);
@@ -116,6 +127,8 @@ void checkModel(const Model& m, const char* what) {
                       << flags[k];
       if ((!sameBits(ls[k], s[k]) || !sameBits(lc[k], c[k])) && bad++ < 5)
         ADD_FAILURE() << what << " W=" << w << " sinCos(" << a[k] << ")";
+      if (!sameBits(lr[k], r[k]) && bad++ < 5)
+        ADD_FAILURE() << what << " W=" << w << " round(" << a[k] << "): " << lr[k];
     }
     EXPECT_EQ(bad, 0) << what << " W=" << w;
   }
@@ -139,6 +152,33 @@ TEST(ModelLanes, IntecoTablesAndPolynomialsBitIdentical) {
     m.params().limits.end_stop = model::EndStop::Inelastic;
     checkModel(m, (std::string(f) + " inelastic").c_str());
   }
+}
+
+/// A table from speeds, with smooth made-up control and thrust values.
+model::Characteristic<double> madeTable(std::vector<double> w) {
+  std::vector<double> c, t;
+  for (double x : w) c.push_back(1e-4 * x + 1e-9 * x * std::abs(x)), t.push_back(2e-5 * x * x);
+  return model::Characteristic<double>::table(std::move(w), std::move(c), std::move(t));
+}
+
+TEST(ModelLanes, IntecoOddTablesBitIdentical) {
+  const auto lm = config::loadModelFile(kSrc + "/scenarios/models/inteco.yaml");
+  const auto& base = std::get<model::IntecoModel<double>>(lm.model);
+  // Two breakpoints 1e-9 rpm apart: no bucket size up to the limit separates them (the walk).
+  model::IntecoParams<double> p = base.params();
+  p.tail = madeTable({-6000, -2500, -1e-9, 0, 1200, 4000, 7000});
+  // One segment only, and three unevenly spaced breakpoints.
+  p.main = madeTable({-3000, 3500});
+  using L2 = lanes::Lanes<2>;
+  EXPECT_FALSE(p.tail.cast<L2>().directLookup());
+  EXPECT_TRUE(p.main.cast<L2>().directLookup());
+  checkModel(model::IntecoModel<double>(p), "walk / one segment");
+  p.tail = madeTable({-7000, 6999, 7000});
+  p.main = madeTable({-4000, -3990, 100, 3900});
+  EXPECT_TRUE(p.tail.cast<L2>().directLookup() && p.main.cast<L2>().directLookup());
+  EXPECT_TRUE(base.params().tail.cast<L2>().directLookup());
+  EXPECT_TRUE(base.params().main.cast<L2>().directLookup());
+  checkModel(model::IntecoModel<double>(p), "uneven");
 }
 
 }  // namespace
