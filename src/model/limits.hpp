@@ -1,6 +1,12 @@
 #pragma once
 // End stops and rotor-speed bounds, shared by both plant models: a gate inside the derivative
 // (a state at its bound does not move outward) and a projection after each integration step.
+#include <type_traits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "model/scalar.hpp"
 #include "model/types.hpp"
 
@@ -109,10 +115,33 @@ struct RotorBounds {
   double h_lo, h_hi, v_lo, v_hi;
 };
 
+/// double: every gated state (both angles, both rotor states) strictly inside its bounds, where
+/// no gate and no projection acts (false for NaN). One packed test instead of eight compares and
+/// branches in each derivative; the gates and projections below decide the same.
+TRAS_ALWAYS_INLINE bool strictlyInside(const State<double>& x, const Limits& L,
+                                       const RotorBounds& r) {
+#if defined(__SSE2__)
+  const __m128d a = _mm_set_pd(x[kAlphaV], x[kAlphaH]), w = _mm_set_pd(x[kRotorV], x[kRotorH]);
+  const __m128d in_a = _mm_and_pd(_mm_cmpgt_pd(a, _mm_set_pd(L.alpha_v_min, L.alpha_h_min)),
+                                  _mm_cmplt_pd(a, _mm_set_pd(L.alpha_v_max, L.alpha_h_max)));
+  const __m128d in_w = _mm_and_pd(_mm_cmpgt_pd(w, _mm_set_pd(r.v_lo, r.h_lo)),
+                                  _mm_cmplt_pd(w, _mm_set_pd(r.v_hi, r.h_hi)));
+  return _mm_movemask_pd(_mm_and_pd(in_a, in_w)) == 3;
+#else
+  return (x[kAlphaH] > L.alpha_h_min) & (x[kAlphaH] < L.alpha_h_max) &
+         (x[kAlphaV] > L.alpha_v_min) & (x[kAlphaV] < L.alpha_v_max) & (x[kRotorH] > r.h_lo) &
+         (x[kRotorH] < r.h_hi) & (x[kRotorV] > r.v_lo) & (x[kRotorV] < r.v_hi);
+#endif
+}
+
 /// Both planes' gates (end stops and rotor bounds) on a derivative.
 template <class T>
 TRAS_ALWAYS_INLINE void gatePlanes(const State<T>& x, State<T>& dx, const Limits& L,
                                    const RotorBounds& r) {
+  if constexpr (std::is_same_v<T, double>) {
+    if (strictlyInside(x, L, r)) [[likely]]
+      return;
+  }
   gateEndStop(x[kAlphaH], x[kMomentumH], dx[kAlphaH], dx[kMomentumH], L.alpha_h_min, L.alpha_h_max,
               L.end_stop);
   gateEndStop(x[kAlphaV], x[kMomentumV], dx[kAlphaV], dx[kMomentumV], L.alpha_v_min, L.alpha_v_max,
@@ -125,6 +154,10 @@ TRAS_ALWAYS_INLINE void gatePlanes(const State<T>& x, State<T>& dx, const Limits
 template <class T>
 TRAS_ALWAYS_INLINE unsigned projectPlanesScalar(State<T>& x, const Limits& L,
                                                 const RotorBounds& r) {
+  if constexpr (std::is_same_v<T, double>) {
+    if (strictlyInside(x, L, r)) [[likely]]
+      return kNoLimit;
+  }
   unsigned f = kNoLimit;
   if (projectEndStop(x[kAlphaH], x[kMomentumH], L.alpha_h_min, L.alpha_h_max, L.end_stop))
     f |= kStopH;
