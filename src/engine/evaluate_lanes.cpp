@@ -67,16 +67,16 @@ void finishTrace(const PreparedScenario& p, const lanes::LaneResult& r, sim::Clo
     case lanes::LaneFailure::None:
       break;
     case lanes::LaneFailure::NonFinite:
-      why = "state became non-finite";
+      why = sim::failureMessage(sim::RunFailure::NonFinite);
       break;
     case lanes::LaneFailure::StopH:
-      why = "azimuth reached its end stop";
+      why = sim::failureMessage(sim::RunFailure::StopH);
       break;
     case lanes::LaneFailure::StopV:
-      why = "pitch reached its end stop";
+      why = sim::failureMessage(sim::RunFailure::StopV);
       break;
     case lanes::LaneFailure::Overspeed:
-      why = "rotor overspeed";
+      why = sim::failureMessage(sim::RunFailure::Overspeed);
       break;
   }
   if (why) sim::detail::fail(tr, why, r.fail_time);

@@ -54,6 +54,25 @@ struct ClosedLoopTrace {
   double fail_time = 0;
 };
 
+/// How a run fails (runClosedLoop's checks after each sample, in this order of precedence).
+enum class RunFailure { NonFinite, StopH, StopV, Overspeed };
+
+/// The trace's failure message of each kind (before " at t = ... s"): one table for every loop
+/// that fills a ClosedLoopTrace.
+inline const char* failureMessage(RunFailure f) {
+  switch (f) {
+    case RunFailure::NonFinite:
+      return "state became non-finite";
+    case RunFailure::StopH:
+      return "azimuth reached its end stop";
+    case RunFailure::StopV:
+      return "pitch reached its end stop";
+    case RunFailure::Overspeed:
+      break;
+  }
+  return "rotor overspeed";
+}
+
 namespace detail {
 inline double quantise(double v, double q) {
   return q > 0 ? q * std::round(v / q) : v;
@@ -153,11 +172,11 @@ TRAS_FLATTEN void runClosedLoop(const Model& m, Stepper& stepper, Controller& ct
     const bool stop = o.fail_at_end_stop && (flags & (model::kStopH | model::kStopV));
     if (!detail::allFinite(x) || stop || std::abs(w_h) > o.max_rotor_rpm ||
         std::abs(w_v) > o.max_rotor_rpm) [[unlikely]] {
-      const char* why = !detail::allFinite(x)             ? "state became non-finite"
-                        : stop && (flags & model::kStopH) ? "azimuth reached its end stop"
-                        : stop                            ? "pitch reached its end stop"
-                                                          : "rotor overspeed";
-      detail::fail(tr, why, static_cast<double>(k + 1) * o.Ts);
+      const RunFailure why = !detail::allFinite(x)             ? RunFailure::NonFinite
+                             : stop && (flags & model::kStopH) ? RunFailure::StopH
+                             : stop                            ? RunFailure::StopV
+                                                               : RunFailure::Overspeed;
+      detail::fail(tr, failureMessage(why), static_cast<double>(k + 1) * o.Ts);
       break;
     }
   }
