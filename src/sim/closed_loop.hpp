@@ -170,8 +170,9 @@ TRAS_FLATTEN void runClosedLoop(const Model& m, Stepper& stepper, Controller& ct
     y = m.output(x);
     const double w_h = m.rotorSpeedH(x), w_v = m.rotorSpeedV(x);
     const bool stop = o.fail_at_end_stop && (flags & (model::kStopH | model::kStopV));
-    if (!detail::allFinite(x) || stop || std::abs(w_h) > o.max_rotor_rpm ||
-        std::abs(w_v) > o.max_rotor_rpm) [[unlikely]] {
+    // One branch for the four checks (no side effects: | instead of ||).
+    if (!detail::allFinite(x) | stop | (std::abs(w_h) > o.max_rotor_rpm) |
+        (std::abs(w_v) > o.max_rotor_rpm)) [[unlikely]] {
       const RunFailure why = !detail::allFinite(x)             ? RunFailure::NonFinite
                              : stop && (flags & model::kStopH) ? RunFailure::StopH
                              : stop                            ? RunFailure::StopV
