@@ -62,24 +62,7 @@ void finishTrace(const PreparedScenario& p, const lanes::LaneResult& r, sim::Clo
   tr.failed = false;
   tr.failure.clear();
   tr.fail_time = 0;
-  const char* why = nullptr;
-  switch (r.failure) {
-    case lanes::LaneFailure::None:
-      break;
-    case lanes::LaneFailure::NonFinite:
-      why = sim::failureMessage(sim::RunFailure::NonFinite);
-      break;
-    case lanes::LaneFailure::StopH:
-      why = sim::failureMessage(sim::RunFailure::StopH);
-      break;
-    case lanes::LaneFailure::StopV:
-      why = sim::failureMessage(sim::RunFailure::StopV);
-      break;
-    case lanes::LaneFailure::Overspeed:
-      why = sim::failureMessage(sim::RunFailure::Overspeed);
-      break;
-  }
-  if (why) sim::detail::fail(tr, why, r.fail_time);
+  if (r.failure) sim::detail::fail(tr, sim::failureMessage(*r.failure), r.fail_time);
 }
 
 void runKernel(int width, const lanes::LaneJob& job) {

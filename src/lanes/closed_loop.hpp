@@ -139,7 +139,7 @@ void runLoop(const LaneModel& m, const LaneJob& job) {
   L count[4] = {L(0.0), L(0.0), L(0.0), L(0.0)};
   unsigned alive = nl >= 32 ? ~0u : (1u << nl) - 1u;
   M active = M::fromBits(alive);
-  for (int l = 0; l < nl; ++l) res[l].failure = LaneFailure::None, res[l].fail_time = 0;
+  for (int l = 0; l < nl; ++l) res[l].failure.reset(), res[l].fail_time = 0;
 
   const std::size_t n = in.r_h.size();
   std::size_t recorded = 0;
@@ -187,13 +187,13 @@ void runLoop(const LaneModel& m, const LaneJob& job) {
       const unsigned sh = stop_h.toBits(), sv = stop_v.toBits();
       for (int l = 0; l < nl; ++l) {
         if (!((fb >> l) & 1u)) continue;
-        LaneFailure why = LaneFailure::Overspeed;
+        sim::RunFailure why = sim::RunFailure::Overspeed;
         if ((nf >> l) & 1u)
-          why = LaneFailure::NonFinite;
+          why = sim::RunFailure::NonFinite;
         else if ((sh >> l) & 1u)
-          why = LaneFailure::StopH;
+          why = sim::RunFailure::StopH;
         else if ((sv >> l) & 1u)
-          why = LaneFailure::StopV;
+          why = sim::RunFailure::StopV;
         res[l].failure = why;
         res[l].fail_time = tk;
         res[l].samples = static_cast<int>(k + 1);

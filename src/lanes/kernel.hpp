@@ -6,6 +6,7 @@
 // sim::DecoupledDilqrc and record_full = false, bit for bit; the outputs are raw arrays so the
 // wide translation units instantiate no container code.
 #include <array>
+#include <optional>
 
 #include "model/inteco.hpp"
 #include "model/paper.hpp"
@@ -37,9 +38,6 @@ struct LaneController {
 template <class Dilqrc>
 bool toPlaneLane(const Dilqrc& c, PlaneLane& p);
 
-/// Why a lane's run stopped early (the order of sim::runClosedLoop's checks).
-enum class LaneFailure : int { None, NonFinite, StopH, StopV, Overspeed };
-
 /// One lane's results: y_seen, u, u_sat as 2 doubles per sample (room for N + 1 samples,
 /// written by the kernel), the number recorded, limit counts and the failure.
 struct LaneResult {
@@ -48,7 +46,7 @@ struct LaneResult {
   double* u_sat = nullptr;
   int samples = 0;
   std::array<int, 4> samples_at_limit{0, 0, 0, 0};
-  LaneFailure failure = LaneFailure::None;
+  std::optional<sim::RunFailure> failure;  ///< why the run stopped early (none: it did not)
   double fail_time = 0;
 };
 
