@@ -1,6 +1,8 @@
 // Step, tracking and control-effort metrics; the definitions are documented in metrics.hpp.
 #include "metrics/metrics.hpp"
 
+#include "metrics/scan.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -56,24 +58,28 @@ Prepared prepare(const Signals& s, const Window& w, bool check_samples = true) {
     return p;
   }
   p.ts = s.t[1] - s.t[0];
-  constexpr double kMax = std::numeric_limits<double>::max();
   const double tol = 1e-6 * p.ts;
-  bool finite = std::abs(s.t[0]) <= kMax, uniform = true;
-  for (std::size_t k = 1; k < n; ++k) {
-    finite &= std::abs(s.t[k]) <= kMax;
-    uniform &= !(std::abs(s.t[k] - s.t[k - 1] - p.ts) > tol);
-  }
-  if (!finite) {
-    p.failure = "non-finite time sample";
-    return p;
-  }
-  if (!(p.ts > 0.0)) {
-    p.failure = "time is not increasing";
-    return p;
-  }
-  if (!uniform) {
-    p.failure = "time is not uniformly sampled";
-    return p;
+  // One reduction decides the usual case (scan::uniform also fails on a non-finite t); only a
+  // record that fails it is checked again, check by check, for the message.
+  if (!(p.ts > 0.0 && scan::uniform(s.t.data(), n, p.ts, tol))) {
+    constexpr double kMax = std::numeric_limits<double>::max();
+    bool finite = std::abs(s.t[0]) <= kMax, uniform = true;
+    for (std::size_t k = 1; k < n; ++k) {
+      finite &= std::abs(s.t[k]) <= kMax;
+      uniform &= !(std::abs(s.t[k] - s.t[k - 1] - p.ts) > tol);
+    }
+    if (!finite) {
+      p.failure = "non-finite time sample";
+      return p;
+    }
+    if (!(p.ts > 0.0)) {
+      p.failure = "time is not increasing";
+      return p;
+    }
+    if (!uniform) {
+      p.failure = "time is not uniformly sampled";
+      return p;
+    }
   }
   if (std::isnan(w.t_begin) || std::isnan(w.t_end)) {
     p.failure = "window bound is NaN";
@@ -126,8 +132,7 @@ double crossing(std::span<const double> t, std::span<const double> x, std::size_
 /// out of band), or NaN if the last sample is out of band.
 double entryTime(std::span<const double> t, std::span<const double> x, double centre, double band,
                  std::size_t k0, std::size_t k1) {
-  std::size_t k = k1;
-  while (k > k0 && std::abs(x[k - 1] - centre) <= band) --k;
+  const std::size_t k = scan::bandStart(x.data(), k0, k1, centre, band);
   if (k == k0) return -1.0;  // never out of band
   if (k == k1) return std::numeric_limits<double>::quiet_NaN();
   const std::size_t last = k - 1;  // last sample out of band; k is in band
@@ -135,72 +140,40 @@ double entryTime(std::span<const double> t, std::span<const double> x, double ce
   return crossing(t, x, k, edge);
 }
 
-/// What the pass over the window finds besides the integrals: all samples finite, and (if asked)
-/// the first jump k0 of r with a finite r before it and the next jump k1 after it (kb: none).
-struct Scan {
-  bool finite = true;
-  std::size_t k0 = 0, k1 = 0;
-};
-
-/// The integrals over the window, in one pass that also checks the samples' finiteness and finds
-/// the jumps of r (the same sums in the same order as the definitions in the header; the values
-/// are only used when every sample is finite).
-Scan integrals(const Signals& s, const Prepared& p, const Options& o, PlaneMetrics& m,
-               bool find_jumps) {
-  constexpr double kMax = std::numeric_limits<double>::max();
-  const double ta = s.t[p.ka];
-  m.samples = p.kb - p.ka;
-  Scan sc;
-  sc.k0 = sc.k1 = p.kb;
-  bool finite = true;
-  // Each sum accumulates in sample order. The jump search stops at the second jump.
-  const auto jumps = [&](std::size_t k) {
-    if (!find_jumps || sc.k1 != p.kb || !isJump(s.r, k, o.edge_tol)) return;
-    if (sc.k0 == p.kb) {
-      if (std::isfinite(s.r[k - 1])) sc.k0 = k;
-    } else {
-      sc.k1 = k;
-    }
-  };
-  double iae = 0.0, ise = 0.0, itae = 0.0;
-  if (p.u.empty()) {
-    for (std::size_t k = p.ka; k < p.kb; ++k) {
-      const double e = s.r[k] - s.y[k];
-      finite &= std::abs(s.r[k]) <= kMax;  // false for NaN and +-inf
-      finite &= std::abs(s.y[k]) <= kMax;
-      jumps(k);
-      iae += std::abs(e);
-      ise += e * e;
-      itae += (s.t[k] - ta) * std::abs(e);
-    }
-    m.iae = iae * p.ts, m.ise = ise * p.ts, m.itae = itae * p.ts;
-    sc.finite = finite;
-    return sc;
-  }
+/// The integrals over the window (the sums in the order of the definitions in the header) and
+/// whether every sample of the window is finite.
+bool integrals(const Signals& s, const Prepared& p, const Options& o, PlaneMetrics& m,
+               double& jump_max) {
+  const bool control = !p.u.empty();
   const std::span<const double> c = o.control == Control::Saturated ? p.us : p.u;
-  double iac = 0.0, tv = 0.0, u_max = 0.0, u_sat_max = 0.0;
-  std::size_t saturated = 0;
-  for (std::size_t k = p.ka; k < p.kb; ++k) {
-    const double e = s.r[k] - s.y[k];
-    finite &= std::abs(s.r[k]) <= kMax;
-    finite &= std::abs(s.y[k]) <= kMax;
-    finite &= std::abs(p.u[k]) <= kMax;
-    finite &= std::abs(p.us[k]) <= kMax;
-    jumps(k);
-    iae += std::abs(e);
-    ise += e * e;
-    itae += (s.t[k] - ta) * std::abs(e);
-    iac += std::abs(c[k]);
-    if (k + 1 < p.kb) tv += std::abs(c[k + 1] - c[k]);
-    u_max = std::max(u_max, std::abs(p.u[k]));
-    u_sat_max = std::max(u_sat_max, std::abs(p.us[k]));
-    saturated += std::abs(p.us[k] - p.u[k]) > o.sat_tol ? 1 : 0;
+  const scan::Integrals in = scan::integrals(
+      s.t.data(), s.r.data(), s.y.data(), control ? p.u.data() : nullptr,
+      control ? p.us.data() : nullptr, control ? c.data() : nullptr, p.ka, p.kb, o.sat_tol);
+  if (in.maybe_nonfinite) {
+    bool finite = finiteRange(s.r, p.ka, p.kb) && finiteRange(s.y, p.ka, p.kb);
+    if (finite && control) finite = finiteRange(p.u, p.ka, p.kb) && finiteRange(p.us, p.ka, p.kb);
+    if (!finite) return false;
   }
-  m.iae = iae * p.ts, m.ise = ise * p.ts, m.itae = itae * p.ts;
-  m.iac = iac * p.ts, m.tv = tv, m.u_max = u_max, m.u_sat_max = u_sat_max;
-  m.sat_fraction = static_cast<double>(saturated) / static_cast<double>(m.samples);
-  sc.finite = finite;
-  return sc;
+  m.samples = p.kb - p.ka;
+  m.iae = in.iae * p.ts, m.ise = in.ise * p.ts, m.itae = in.itae * p.ts;
+  if (control) {
+    m.iac = in.iac * p.ts, m.tv = in.tv, m.u_max = in.u_max, m.u_sat_max = in.u_sat_max;
+    m.sat_fraction = static_cast<double>(in.saturated) / static_cast<double>(m.samples);
+  }
+  jump_max = in.jump_max;
+  return true;
+}
+
+/// The first jump k0 of r in [ka, kb) with a finite r before it and the next jump k1 after it
+/// (kb: none).
+void findJumps(std::span<const double> r, std::size_t ka, std::size_t kb, double tol,
+               std::size_t& k0, std::size_t& k1) {
+  std::size_t k = ka;
+  while (k < kb && !(isJump(r, k, tol) && std::isfinite(r[k - 1]))) ++k;
+  k0 = k;
+  if (k < kb) ++k;
+  while (k < kb && !isJump(r, k, tol)) ++k;
+  k1 = k;
 }
 
 /// Step-response fields over the step range [k0, k1) (k1 − k0 ≥ 1).
@@ -232,17 +205,16 @@ void stepResponse(const Signals& s, const Prepared& p, const Options& o, std::si
   }
   const double sg = delta > 0.0 ? 1.0 : -1.0;
 
-  // Peak, overshoot, undershoot.
-  std::size_t kp = k0;
-  double over = 0.0, under = 0.0;
+  // Peak, overshoot, undershoot. Rounding is monotone, so max_k (y_k − c) = max_k y_k − c (as
+  // rounded); the peak is the first sample whose s·(y_k − y_init) is that extreme.
   const double y_init = m.y_init, y_final = m.y_final;
-  double best = sg * (y[k0] - y_init);  // sg (y[kp] - y_init), kept rather than recomputed
-  for (std::size_t k = k0; k < k1; ++k) {
-    const double v = sg * (y[k] - y_init);
-    if (v > best) kp = k, best = v;
-    over = std::max(over, sg * (y[k] - y_final));
-    under = std::max(under, -sg * (y[k] - y_init));
-  }
+  double y_lo = 0.0, y_hi = 0.0;
+  scan::minMax(y.data(), k0, k1, y_lo, y_hi);
+  const double y_top = sg > 0.0 ? y_hi : y_lo;  // the extreme in the step direction
+  const double y_bottom = sg > 0.0 ? y_lo : y_hi;
+  const double over = std::max(0.0, sg * (y_top - y_final));
+  const double under = std::max(0.0, -sg * (y_bottom - y_init));
+  const std::size_t kp = scan::firstDifference(y.data(), k0, k1, y_init, y_top - y_init);
   m.peak = y[kp];
   m.peak_time = t[kp] - m.t0;
   m.overshoot = 100.0 * over / std::abs(delta);
@@ -287,8 +259,9 @@ PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
   const Prepared p = prepare(s, w, /*check_samples=*/false);
   if (!p.failure.empty()) return failed(p.failure);
   PlaneMetrics m;
-  const Scan sc = integrals(s, p, o, m, /*find_jumps=*/!step);
-  if (!sc.finite) return failed("non-finite sample (NaN or Inf) in the window");
+  double jump_max = 0.0;
+  if (!integrals(s, p, o, m, jump_max))
+    return failed("non-finite sample (NaN or Inf) in the window");
   if (step &&
       !(std::isfinite(step->t0) && std::isfinite(step->y_init) && std::isfinite(step->amplitude))) {
     return failed("non-finite step specification");
@@ -306,7 +279,12 @@ PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
     m.y_init = step->y_init;
     m.y_ref = step->y_init + step->amplitude;
   } else {
-    k0 = sc.k0;  // the first jump with a finite r before it
+    // The first jump with a finite r before it. Inside the window r is finite: the integrals'
+    // largest |r_k − r_{k−1}| over ka < k < kb rules out a jump there, ka is tested here.
+    k1 = p.kb;
+    if (jump_max > o.edge_tol || isJump(s.r, p.ka, o.edge_tol)) {
+      findJumps(s.r, p.ka, p.kb, o.edge_tol, k0, k1);
+    }
     const bool found = k0 < p.kb;
     if (found) {
       m.y_init = o.y_init_from_output ? s.y[k0] : s.r[k0 - 1];
@@ -320,7 +298,7 @@ PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
       m.y_ref = s.r[k0];
       // The step range ends at the next jump. A pending step has none: the scan found no jump
       // after ka (r is finite in the window, so none was skipped there).
-      k1 = found ? sc.k1 : p.kb;
+      if (!found) k1 = p.kb;
     }
   }
   if (m.has_step) stepResponse(s, p, o, k0, k1, m);
