@@ -7,6 +7,10 @@
 #include <cstdint>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace tras::metrics::scan {
 namespace {
 
@@ -32,17 +36,64 @@ V vmax(V a, V b) {  // std::max(a, b) in each lane
 V vmin(V a, V b) {  // std::min(a, b) in each lane
   return (M)(b < a) ? b : a;
 }
-bool any(M m) {  // lanes are 0 or -1
+// Lane masks (all bits set or clear) of comparisons, and tests of them. SSE2 intrinsics where
+// available: GCC re-normalises a vector comparison that is cast to a register type.
+#if defined(__SSE2__)
+using Mask = __m128d;
+Mask le(V a, V b) {
+  return _mm_cmple_pd(a, b);
+}
+Mask eq(V a, V b) {
+  return _mm_cmpeq_pd(a, b);
+}
+Mask both(Mask a, Mask b) {
+  return _mm_and_pd(a, b);
+}
+Mask either(Mask a, Mask b) {
+  return _mm_or_pd(a, b);
+}
+bool any(Mask m) {
+  return _mm_movemask_pd(m) != 0;
+}
+bool all(Mask m) {
+  return _mm_movemask_pd(m) == 3;
+}
+#else
+using Mask = M;
+Mask le(V a, V b) {
+  return (M)(a <= b);
+}
+Mask eq(V a, V b) {
+  return (M)(a == b);
+}
+Mask both(Mask a, Mask b) {
+  return a & b;
+}
+Mask either(Mask a, Mask b) {
+  return a | b;
+}
+bool any(Mask m) {
   return (m[0] | m[1]) != 0;
 }
-bool all(M m) {
+bool all(Mask m) {
   return (m[0] & m[1]) != 0;
 }
+#endif
 
-template <bool kControl>
+/// The lanes {x_k, z_k} and {x_{k+1}, z_{k+1}} of x = {x_k, x_{k+1}}, z = {z_k, z_{k+1}}.
+V low(V x, V z) {
+  return __builtin_shufflevector(x, z, 0, 2);
+}
+V high(V x, V z) {
+  return __builtin_shufflevector(x, z, 1, 3);
+}
+
+/// kC: 0 no control signal, 1 IAC and TV on us, 2 on u.
+template <int kC>
 Integrals integralsImpl(const double* t, const double* r, const double* y, const double* u,
-                        const double* us, const double* c, std::size_t a, std::size_t b,
-                        double sat_tol) {
+                        const double* us, std::size_t a, std::size_t b, double sat_tol) {
+  constexpr bool kControl = kC != 0;
+  const double* const c = kC == 1 ? us : u;
   const double ta = t[a];
   double iae = 0.0, ise = 0.0, itae = 0.0, iac = 0.0, tv = 0.0;
   double jump = 0.0, u_max = 0.0, u_sat_max = 0.0, dsum = 0.0;
@@ -77,12 +128,12 @@ Integrals integralsImpl(const double* t, const double* r, const double* y, const
     const V rv = load(r + k), e = rv - load(y + k), ae = vabs(e), e2 = e * e;
     const V it = (load(t + k) - tav) * ae;
     jumpv = vmax(jumpv, vabs(rv - load(r + k - 1)));
-    s1 += V{ae[0], e2[0]};
-    s1 += V{ae[1], e2[1]};
+    s1 += low(ae, e2);
+    s1 += high(ae, e2);
     if constexpr (kControl) {
       const V cv = load(c + k), ac = vabs(cv), dc = vabs(load(c + k + 1) - cv);
-      s2 += V{it[0], ac[0]};
-      s2 += V{it[1], ac[1]};
+      s2 += low(it, ac);
+      s2 += high(it, ac);
       tv += dc[0];
       tv += dc[1];
       const V uv = load(u + k), usv = load(us + k), ds = vabs(usv - uv);
@@ -117,9 +168,9 @@ Integrals integralsImpl(const double* t, const double* r, const double* y, const
 
 bool uniform(const double* t, std::size_t n, double ts, double tol) {
   const V tsv = splat(ts), tolv = splat(tol);
-  M ok{-1, -1};
+  Mask ok = le(tolv, tolv);  // all set unless tol is NaN (then t failed anyway)
   std::size_t k = 1;
-  for (; k + 2 <= n; k += 2) ok &= (M)(vabs(load(t + k) - load(t + k - 1) - tsv) <= tolv);
+  for (; k + 2 <= n; k += 2) ok = both(ok, le(vabs(load(t + k) - load(t + k - 1) - tsv), tolv));
   bool all_ok = all(ok);
   for (; k < n; ++k) all_ok &= std::abs(t[k] - t[k - 1] - ts) <= tol;
   return all_ok;
@@ -128,8 +179,9 @@ bool uniform(const double* t, std::size_t n, double ts, double tol) {
 Integrals integrals(const double* t, const double* r, const double* y, const double* u,
                     const double* us, const double* c, std::size_t a, std::size_t b,
                     double sat_tol) {
-  return c ? integralsImpl<true>(t, r, y, u, us, c, a, b, sat_tol)
-           : integralsImpl<false>(t, r, y, u, us, c, a, b, sat_tol);
+  if (!c) return integralsImpl<0>(t, r, y, u, us, a, b, sat_tol);
+  return c == us ? integralsImpl<1>(t, r, y, u, us, a, b, sat_tol)
+                 : integralsImpl<2>(t, r, y, u, us, a, b, sat_tol);
 }
 
 void minMax(const double* x, std::size_t a, std::size_t b, double& lo, double& hi) {
@@ -149,7 +201,9 @@ void minMax(const double* x, std::size_t a, std::size_t b, double& lo, double& h
 std::size_t firstDifference(const double* x, std::size_t a, std::size_t b, double c, double v) {
   const V cv = splat(c), vv = splat(v);
   std::size_t k = a;
-  while (k + 2 <= b && !any((M)(load(x + k) - cv == vv))) k += 2;
+  while (k + 4 <= b && !any(either(eq(load(x + k) - cv, vv), eq(load(x + k + 2) - cv, vv)))) {
+    k += 4;
+  }
   for (; k < b; ++k) {
     if (x[k] - c == v) return k;
   }
@@ -160,7 +214,7 @@ std::size_t bandStart(const double* x, std::size_t a, std::size_t b, double c, d
   const V cv = splat(c), bv = splat(band);
   std::size_t k = b;
   while (k >= a + 4 &&
-         all((M)(vabs(load(x + k - 4) - cv) <= bv) & (M)(vabs(load(x + k - 2) - cv) <= bv))) {
+         all(both(le(vabs(load(x + k - 4) - cv), bv), le(vabs(load(x + k - 2) - cv), bv)))) {
     k -= 4;
   }
   while (k > a && std::abs(x[k - 1] - c) <= band) --k;
