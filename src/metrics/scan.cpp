@@ -28,7 +28,11 @@ V splat(double x) {
   return V{x, x};
 }
 V vabs(V x) {  // std::abs: the sign bit cleared
+#if defined(__SSE2__)
+  return _mm_and_pd(x, (__m128d)M{kAbsMask, kAbsMask});  // stays in the double domain
+#else
   return (V)((M)x & M{kAbsMask, kAbsMask});
+#endif
 }
 V vmax(V a, V b) {  // std::max(a, b) in each lane
   return (M)(a < b) ? b : a;
