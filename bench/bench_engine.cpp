@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <span>
 #include <string>
@@ -96,6 +97,38 @@ void BM_ClosedLoopSimulation(benchmark::State& st) {
   st.counters["allocs_per_run"] = static_cast<double>(allocs);
 }
 BENCHMARK(BM_ClosedLoopSimulation)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);  // full, lean
+// metrics::compute alone, both planes, on the trace of the kernel benchmark's scenario
+// (bench/reference/scenario.yaml: 30 s at 10 ms, steps from rest, saturating DILQRC), the
+// columns copied out as engine::measure does. samples_per_s counts both planes' samples.
+void BM_Metrics(benchmark::State& st) {
+  const config::Scenario s = config::loadScenario(kSrc + "/bench/reference/scenario.yaml");
+  const engine::BuiltController bc = engine::buildController(fixture().c);
+  const engine::PreparedScenario p = engine::prepare(s, /*record_full=*/false);
+  engine::Evaluation ev;
+  engine::evaluate(p, bc.controller, ev);
+  const sim::ClosedLoopTrace& tr = ev.trace;
+  const std::size_t n = tr.t.size();
+  std::array<std::array<std::vector<double>, 4>, 2> col;
+  for (int j = 0; j < 2; ++j) {
+    for (auto& c : col[j]) c.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      col[j][0][k] = tr.r[k][j], col[j][1][k] = tr.y_seen[k][j];
+      col[j][2][k] = tr.u[k][j], col[j][3][k] = tr.u_sat[k][j];
+    }
+  }
+  for (auto _ : st) {
+    for (int j = 0; j < 2; ++j) {
+      const metrics::PlaneMetrics m = metrics::compute(
+          metrics::Signals{tr.t, col[j][0], col[j][1], col[j][2], col[j][3]}, p.metric_options);
+      benchmark::DoNotOptimize(m.settling_time);
+    }
+  }
+  st.counters["samples_per_s"] =
+      benchmark::Counter(2.0 * static_cast<double>(n) * static_cast<double>(st.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Metrics)->Unit(benchmark::kMicrosecond);
+
 // The campaign's batch evaluator on the default campaign (paper.yaml: the 12 s tuning step),
 // one PSO-sized batch of 50 horizontal-phase candidates spread over the search box.
 struct PaperBatch {
