@@ -129,6 +129,30 @@ void BM_Metrics(benchmark::State& st) {
 }
 BENCHMARK(BM_Metrics)->Unit(benchmark::kMicrosecond);
 
+// metrics::computePair on the same trace, read in place (the planes interleaved per sample as
+// the trace stores them): what engine::measure would cost on it, the column copies included.
+void BM_MetricsPair(benchmark::State& st) {
+  const config::Scenario s = config::loadScenario(kSrc + "/bench/reference/scenario.yaml");
+  const engine::BuiltController bc = engine::buildController(fixture().c);
+  const engine::PreparedScenario p = engine::prepare(s, /*record_full=*/false);
+  engine::Evaluation ev;
+  engine::evaluate(p, bc.controller, ev);
+  const sim::ClosedLoopTrace& tr = ev.trace;
+  const std::size_t n = tr.t.size();
+  const auto pairs = [n](const double* first) { return std::span<const double>(first, 2 * n); };
+  const metrics::PairSignals sig{tr.t, pairs(tr.r.front().data()), pairs(tr.y_seen.front().data()),
+                                 pairs(tr.u.front().data()), pairs(tr.u_sat.front().data())};
+  metrics::PairScratch scratch;
+  for (auto _ : st) {
+    const auto m = metrics::computePair(sig, p.metric_options, scratch);
+    benchmark::DoNotOptimize(m[1].settling_time);
+  }
+  st.counters["samples_per_s"] =
+      benchmark::Counter(2.0 * static_cast<double>(n) * static_cast<double>(st.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MetricsPair)->Unit(benchmark::kMicrosecond);
+
 // The campaign's batch evaluator on the default campaign (paper.yaml: the 12 s tuning step),
 // one PSO-sized batch of 50 horizontal-phase candidates spread over the search box.
 struct PaperBatch {

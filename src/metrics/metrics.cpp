@@ -142,6 +142,15 @@ double entryTime(std::span<const double> t, std::span<const double> x, double ce
 
 /// The integrals over the window (the sums in the order of the definitions in the header) and
 /// whether every sample of the window is finite.
+void setIntegrals(const scan::Integrals& in, const Prepared& p, bool control, PlaneMetrics& m) {
+  m.samples = p.kb - p.ka;
+  m.iae = in.iae * p.ts, m.ise = in.ise * p.ts, m.itae = in.itae * p.ts;
+  if (control) {
+    m.iac = in.iac * p.ts, m.tv = in.tv, m.u_max = in.u_max, m.u_sat_max = in.u_sat_max;
+    m.sat_fraction = static_cast<double>(in.saturated) / static_cast<double>(m.samples);
+  }
+}
+
 bool integrals(const Signals& s, const Prepared& p, const Options& o, PlaneMetrics& m,
                double& jump_max) {
   const bool control = !p.u.empty();
@@ -154,12 +163,7 @@ bool integrals(const Signals& s, const Prepared& p, const Options& o, PlaneMetri
     if (finite && control) finite = finiteRange(p.u, p.ka, p.kb) && finiteRange(p.us, p.ka, p.kb);
     if (!finite) return false;
   }
-  m.samples = p.kb - p.ka;
-  m.iae = in.iae * p.ts, m.ise = in.ise * p.ts, m.itae = in.itae * p.ts;
-  if (control) {
-    m.iac = in.iac * p.ts, m.tv = in.tv, m.u_max = in.u_max, m.u_sat_max = in.u_sat_max;
-    m.sat_fraction = static_cast<double>(in.saturated) / static_cast<double>(m.samples);
-  }
+  setIntegrals(in, p, control, m);
   jump_max = in.jump_max;
   return true;
 }
@@ -251,17 +255,10 @@ PlaneMetrics failed(std::string why) {
   return m;
 }
 
-}  // namespace
-
-PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
-                     const std::optional<StepSpec>& step) {
-  if (std::string why = checkOptions(o); !why.empty()) return failed(why);
-  const Prepared p = prepare(s, w, /*check_samples=*/false);
-  if (!p.failure.empty()) return failed(p.failure);
-  PlaneMetrics m;
-  double jump_max = 0.0;
-  if (!integrals(s, p, o, m, jump_max))
-    return failed("non-finite sample (NaN or Inf) in the window");
+/// compute() after the integrals (m holds them; every sample of the window is finite): the step
+/// and its response.
+PlaneMetrics finish(const Signals& s, const Prepared& p, const Options& o,
+                    const std::optional<StepSpec>& step, PlaneMetrics m, double jump_max) {
   if (step &&
       !(std::isfinite(step->t0) && std::isfinite(step->y_init) && std::isfinite(step->amplitude))) {
     return failed("non-finite step specification");
@@ -296,13 +293,73 @@ PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
       m.has_step = true;
       m.t0 = s.t[k0];
       m.y_ref = s.r[k0];
-      // The step range ends at the next jump. A pending step has none: the scan found no jump
-      // after ka (r is finite in the window, so none was skipped there).
+      // The step range ends at the next jump. A pending step has none: there is no jump in the
+      // window (r is finite in it, so none was skipped).
       if (!found) k1 = p.kb;
     }
   }
   if (m.has_step) stepResponse(s, p, o, k0, k1, m);
   return m;
+}
+
+}  // namespace
+
+PlaneMetrics compute(const Signals& s, const Options& o, const Window& w,
+                     const std::optional<StepSpec>& step) {
+  if (std::string why = checkOptions(o); !why.empty()) return failed(why);
+  const Prepared p = prepare(s, w, /*check_samples=*/false);
+  if (!p.failure.empty()) return failed(p.failure);
+  PlaneMetrics m;
+  double jump_max = 0.0;
+  if (!integrals(s, p, o, m, jump_max)) {
+    return failed("non-finite sample (NaN or Inf) in the window");
+  }
+  return finish(s, p, o, step, std::move(m), jump_max);
+}
+
+std::array<PlaneMetrics, 2> computePair(const PairSignals& s, const Options& o,
+                                        PairScratch& scratch) {
+  const auto both = [](const PlaneMetrics& m) { return std::array<PlaneMetrics, 2>{m, m}; };
+  if (std::string why = checkOptions(o); !why.empty()) return both(failed(why));
+  const std::size_t n = s.t.size();
+  if (s.r.size() != 2 * n || s.y.size() != 2 * n) {
+    return both(failed("t, r and y differ in length"));
+  }
+  const std::span<const double> u = s.u.empty() ? s.u_sat : s.u;
+  const std::span<const double> us = s.u_sat.empty() ? s.u : s.u_sat;
+  const bool control = !u.empty();
+  if (control && (u.size() != 2 * n || us.size() != 2 * n)) {
+    return both(failed("u or u_sat differs in length from t"));
+  }
+  // The time checks and the (whole-record) window, shared by the planes.
+  const Prepared p = prepare(Signals{s.t, s.t, s.t, {}, {}}, Window{}, /*check_samples=*/false);
+  if (!p.failure.empty()) return both(failed(p.failure));
+  const double* c = control ? (o.control == Control::Saturated ? us : u).data() : nullptr;
+  const std::array<scan::Integrals, 2> in =
+      scan::integralsPair(s.t.data(), s.r.data(), s.y.data(), control ? u.data() : nullptr,
+                          control ? us.data() : nullptr, c, n, o.sat_tol);
+  scratch.r.resize(n);
+  scratch.y.resize(n);
+  std::array<PlaneMetrics, 2> out;
+  for (std::size_t j = 0; j < 2; ++j) {
+    const auto finite = [&](std::span<const double> x) {
+      bool ok = true;
+      for (std::size_t k = j; k < 2 * n; k += 2) ok &= std::isfinite(x[k]);
+      return ok;
+    };
+    if (in[j].maybe_nonfinite &&
+        !(finite(s.r) && finite(s.y) && (!control || (finite(u) && finite(us))))) {
+      out[j] = failed("non-finite sample (NaN or Inf) in the window");
+      continue;
+    }
+    PlaneMetrics m;
+    setIntegrals(in[j], p, control, m);
+    for (std::size_t k = 0; k < n; ++k)
+      scratch.r[k] = s.r[2 * k + j], scratch.y[k] = s.y[2 * k + j];
+    out[j] = finish(Signals{s.t, scratch.r, scratch.y, {}, {}}, p, o, std::nullopt, std::move(m),
+                    in[j].jump_max);
+  }
+  return out;
 }
 
 std::vector<Edge> splitEdges(std::span<const double> t, std::span<const double> r, double tol) {

@@ -53,6 +53,7 @@
 // options out of range. Every numeric field is then 0 (never NaN); cost() scores it finitely.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <optional>
@@ -120,6 +121,21 @@ struct PlaneMetrics {
 /// Step and integral metrics over a window; the step is detected from r unless given.
 PlaneMetrics compute(const Signals& s, const Options& o = {}, const Window& w = {},
                      const std::optional<StepSpec>& step = std::nullopt);
+
+/// Both planes of a closed-loop trace: t (n samples) and each signal interleaved per sample as
+/// (plane 0, plane 1), 2·n doubles; u and u_sat as in Signals.
+struct PairSignals {
+  std::span<const double> t, r, y, u, u_sat;
+};
+/// computePair's buffers, reused from call to call (no allocation once grown).
+struct PairScratch {
+  std::vector<double> r, y;
+};
+
+/// {compute(plane 0, o), compute(plane 1, o)} bit for bit (whole record, step detected), in one
+/// pass over the interleaved signals for the checks and integrals of both planes.
+std::array<PlaneMetrics, 2> computePair(const PairSignals& s, const Options& o,
+                                        PairScratch& scratch);
 
 /// One jump of a piecewise-constant reference: sample index, time, levels before and after.
 struct Edge {

@@ -3,6 +3,7 @@
 #include "metrics/scan.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -168,6 +169,52 @@ Integrals integralsImpl(const double* t, const double* r, const double* y, const
   return s;
 }
 
+/// integralsPair's pass: lane j is plane j, each sum one lane in sample order.
+template <int kC>
+std::array<Integrals, 2> pairImpl(const double* t, const double* r, const double* y,
+                                  const double* u, const double* us, std::size_t n,
+                                  double sat_tol) {
+  constexpr bool kControl = kC != 0;
+  const double* const c = kC == 1 ? us : u;
+  const double ta = t[0];
+  V iae = splat(0.0), ise = iae, itae = iae, iac = iae, tv = iae;
+  V jump = iae, u_max = iae, u_sat_max = iae, dsum = iae;
+  M saturated{0, 0};
+  const V tol = splat(sat_tol);
+  const auto sample = [&](std::size_t k, bool first, bool last) {
+    const V rv = load(r + 2 * k), e = rv - load(y + 2 * k), ae = vabs(e);
+    iae += ae;
+    ise += e * e;
+    itae += splat(t[k] - ta) * ae;
+    if (!first) jump = vmax(jump, vabs(rv - load(r + 2 * k - 2)));
+    if constexpr (kControl) {
+      const V cv = load(c + 2 * k);
+      iac += vabs(cv);
+      if (!last) tv += vabs(load(c + 2 * k + 2) - cv);
+      const V uv = load(u + 2 * k), usv = load(us + 2 * k), ds = vabs(usv - uv);
+      u_max = vmax(u_max, vabs(uv));
+      u_sat_max = vmax(u_sat_max, vabs(usv));
+      saturated -= (M)(ds > tol);
+      dsum += ds;  // non-finite if u or us is (c covers the other)
+    }
+  };
+  sample(0, true, n == 1);
+  for (std::size_t k = 1; k + 1 < n; ++k) sample(k, false, false);
+  if (n > 1) sample(n - 1, false, true);
+  std::array<Integrals, 2> out;
+  for (int j = 0; j < 2; ++j) {
+    Integrals& s = out[j];
+    s.iae = iae[j], s.ise = ise[j], s.itae = itae[j], s.jump_max = jump[j];
+    s.maybe_nonfinite = !std::isfinite(s.iae);
+    if constexpr (kControl) {
+      s.iac = iac[j], s.tv = tv[j], s.u_max = u_max[j], s.u_sat_max = u_sat_max[j];
+      s.saturated = static_cast<std::size_t>(saturated[j]);
+      s.maybe_nonfinite = s.maybe_nonfinite || !std::isfinite(s.iac) || !std::isfinite(dsum[j]);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 bool uniform(const double* t, std::size_t n, double ts, double tol) {
@@ -186,6 +233,14 @@ Integrals integrals(const double* t, const double* r, const double* y, const dou
   if (!c) return integralsImpl<0>(t, r, y, u, us, a, b, sat_tol);
   return c == us ? integralsImpl<1>(t, r, y, u, us, a, b, sat_tol)
                  : integralsImpl<2>(t, r, y, u, us, a, b, sat_tol);
+}
+
+std::array<Integrals, 2> integralsPair(const double* t, const double* r, const double* y,
+                                       const double* u, const double* us, const double* c,
+                                       std::size_t n, double sat_tol) {
+  if (!c) return pairImpl<0>(t, r, y, u, us, n, sat_tol);
+  return c == us ? pairImpl<1>(t, r, y, u, us, n, sat_tol)
+                 : pairImpl<2>(t, r, y, u, us, n, sat_tol);
 }
 
 void minMax(const double* x, std::size_t a, std::size_t b, double& lo, double& hi) {

@@ -4,6 +4,7 @@
 // are split into lanes. Internal to src/metrics.
 #pragma once
 
+#include <array>
 #include <cstddef>
 
 namespace tras::metrics::scan {
@@ -22,6 +23,12 @@ struct Integrals {
 Integrals integrals(const double* t, const double* r, const double* y, const double* u,
                     const double* us, const double* c, std::size_t a, std::size_t b,
                     double sat_tol);
+
+/// The integrals of two planes over [0, n), n ≥ 2, every signal interleaved per sample as
+/// (plane 0, plane 1): element j is integrals() of plane j, bit for bit.
+std::array<Integrals, 2> integralsPair(const double* t, const double* r, const double* y,
+                                       const double* u, const double* us, const double* c,
+                                       std::size_t n, double sat_tol);
 
 /// min and max of x[a, b), b > a, all finite.
 void minMax(const double* x, std::size_t a, std::size_t b, double& lo, double& hi);

@@ -363,6 +363,50 @@ TEST(ComputeReference, RandomSignalsBitForBit) {
   EXPECT_LT(valid, 4000);
 }
 
+/// Plane b on plane a's time (b's signals cut or held at their last value), the control
+/// signals present in both or neither; then computePair against compute() of each plane.
+void checkPair(const Case& a, Case b, const std::string& what) {
+  const std::size_t n = a.t.size();
+  for (std::vector<double>* v : {&b.r, &b.y, &b.u, &b.us}) {
+    if (!v->empty()) v->resize(n, v->back());
+  }
+  b.t = a.t;
+  const auto same = [&](std::vector<double>& vb, const std::vector<double>& va) {
+    if (va.empty()) vb.clear();
+    if (!va.empty() && vb.empty()) vb.assign(n, 0.25);
+  };
+  same(b.u, a.u);
+  same(b.us, a.us);
+  if (b.u.size() != a.u.size() || b.us.size() != a.us.size()) return;  // a has a bad size
+  const auto weave = [&](const std::vector<double>& x0, const std::vector<double>& x1) {
+    std::vector<double> w;
+    if (x0.size() != n || x1.size() != n) return w;
+    for (std::size_t k = 0; k < n; ++k) w.push_back(x0[k]), w.push_back(x1[k]);
+    return w;
+  };
+  const std::vector<double> r = weave(a.r, b.r), y = weave(a.y, b.y), u = weave(a.u, b.u),
+                            us = weave(a.us, b.us);
+  if (r.size() != 2 * n || y.size() != 2 * n) return;
+  PairScratch scratch;
+  const auto pm = computePair(PairSignals{a.t, r, y, u, us}, a.o, scratch);
+  expectSame(pm[0], compute(a.sig(), a.o), what + ", plane 0");
+  expectSame(pm[1], compute(b.sig(), a.o), what + ", plane 1");
+}
+
+TEST(ComputeReference, PairEqualsTwoComputes) {
+  std::mt19937_64 g(15);
+  int valid = 0;
+  for (int i = 0; i < 3000; ++i) {
+    Case a = randomCase(g);
+    a.w = {}, a.step.reset();
+    const Case b = randomCase(g);
+    checkPair(a, b, "pair " + std::to_string(i));
+    valid += compute(a.sig(), a.o).valid ? 1 : 0;
+    if (HasFailure()) break;
+  }
+  EXPECT_GT(valid, 2000);
+}
+
 /// n samples at Ts = 0.01 of a step r from r0 to r1 at sample ks (0: pending), y lagging.
 Case stepCase(std::size_t n, std::size_t ks, double r0, double r1, double y0, double tau) {
   Case c;
@@ -385,6 +429,10 @@ TEST(ComputeReference, EdgeCasesBitForBit) {
   check(stepCase(3001, 100, 0.0, 0.8, 0.0, 40.0), "step up at 1 s");
   check(stepCase(3001, 100, 0.8, -0.4, 0.8, 10.0), "step down at 1 s");
   check(stepCase(3001, 0, 0.0, 0.0, 0.0, 10.0), "no step, at rest");
+  checkPair(stepCase(3001, 0, 0.8, 0.8, 0.0, 40.0), stepCase(3001, 0, 0.3, 0.3, 0.0, 20.0),
+            "campaign pair");
+  checkPair(stepCase(3001, 100, 0.0, 0.8, 0.0, 40.0), stepCase(3001, 0, -0.3, -0.3, 0.0, 9.0),
+            "pair, one step at 1 s");
   Case two = stepCase(1000, 200, 0.0, 1.0, 0.0, 15.0);
   for (std::size_t k = 600; k < two.r.size(); ++k) two.r[k] = 0.25;
   check(two, "two jumps: the range ends at the second");
