@@ -28,7 +28,8 @@ TRAS_ALWAYS_INLINE T select(bool m, const T& a, const T& b) {  // clang-format o
 
 namespace detail {
 /// sin and cos of r + cc for |r| <= pi/4 (+ rounding) and |cc| tiny against r (or 0).
-template <class T>
+/// kNoCorrection: cc is +0 (the same bits, two products and sums fewer).
+template <class T, bool kNoCorrection = false>
 TRAS_ALWAYS_INLINE void sinCosPoly(const T& r, const T& cc, T& sr, T& cr) {
   const T z = r * r, z2 = z * z, z4 = z2 * z2;
   // sin r = r + r z (S1 + S2 z + ... + S8 z^7), cos r = 1 - z/2 + z^2 (C2 + C3 z + ... + C9 z^7),
@@ -45,8 +46,16 @@ TRAS_ALWAYS_INLINE void sinCosPoly(const T& r, const T& cc, T& sr, T& cr) {
   // sin(r + cc) = sin r + cc cos r, cos(r + cc) = cos r - cc sin r to first order in cc (with
   // cos r ~ h, sin r ~ r there); h = 1 - z/2 and its exact rounding error (1 - h) - z/2.
   const T h = 1.0 - 0.5 * z;
-  sr = r + ((r * z) * ps + cc * h);
-  cr = h + (((1.0 - h) - 0.5 * z) + (z2 * pc - cc * r));
+  if constexpr (kNoCorrection) {
+    // cc = +0: cc h = +0 and cc r = +-0 change no bit of sr, cr (adding +0 to r z ps only
+    // turns -0 into +0, which r + . absorbs; z^2 pc >= +0 and subtracting +-0 leaves it).
+    (void)cc;
+    sr = r + (r * z) * ps;
+    cr = h + (((1.0 - h) - 0.5 * z) + z2 * pc);
+  } else {
+    sr = r + ((r * z) * ps + cc * h);
+    cr = h + (((1.0 - h) - 0.5 * z) + (z2 * pc - cc * r));
+  }
 }
 
 /// The reduced-range core, valid for |x| <= kSinCosMax (not checked here).
@@ -84,7 +93,7 @@ TRAS_ALWAYS_INLINE void sinCosReduced(const T& x, T& s, T& c) {
 /// for NaN/Inf.
 TRAS_ALWAYS_INLINE void sinCos(double x, double& s, double& c) {
   if (std::abs(x) <= kSinCosSmall) {  // k = 0: r = x and cc = +0 exactly, the same bits as below
-    detail::sinCosPoly(x, 0.0, s, c);
+    detail::sinCosPoly<double, true>(x, 0.0, s, c);
     return;
   }
   if (!(std::abs(x) <= kSinCosMax)) {
