@@ -9,6 +9,11 @@
 #include <string>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "model/scalar.hpp"
 #include "model/types.hpp"
 #include "sim/controllers.hpp"
 #include "sim/open_loop.hpp"
@@ -93,6 +98,24 @@ inline bool allFinite(const model::State<double>& x) {
   for (int i = 0; i < model::kStates; ++i) ok &= std::isfinite(x[i]);
   return ok;
 }
+/// allFinite(x) && !(|w_h| > w_max) && !(|w_v| > w_max): no failure of those kinds this sample
+/// (SSE2: x * 0 is +-0 for a finite entry and NaN otherwise, so one compare of the sum of the
+/// three packed products tests all six; one packed compare tests both speeds; one branch).
+TRAS_ALWAYS_INLINE bool healthy(const model::State<double>& x, double w_h, double w_v,
+                                double w_max) {
+#if defined(__SSE2__)
+  const double* p = x.data();
+  const __m128d zero = _mm_setzero_pd();
+  const __m128d s = _mm_add_pd(
+      _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(p), zero), _mm_mul_pd(_mm_loadu_pd(p + 2), zero)),
+      _mm_mul_pd(_mm_loadu_pd(p + 4), zero));
+  const __m128d abs_w = _mm_andnot_pd(_mm_set1_pd(-0.0), _mm_set_pd(w_v, w_h));
+  const __m128d ok = _mm_and_pd(_mm_cmpeq_pd(s, zero), _mm_cmpngt_pd(abs_w, _mm_set1_pd(w_max)));
+  return _mm_movemask_pd(ok) == 3;
+#else
+  return allFinite(x) && !(std::abs(w_h) > w_max) && !(std::abs(w_v) > w_max);
+#endif
+}
 }  // namespace detail
 
 /// Runs N = in.r_h.size() - 1 samples from x0 into `tr`, which is reset first; its buffers'
@@ -170,9 +193,8 @@ TRAS_FLATTEN void runClosedLoop(const Model& m, Stepper& stepper, Controller& ct
     y = m.output(x);
     const double w_h = m.rotorSpeedH(x), w_v = m.rotorSpeedV(x);
     const bool stop = o.fail_at_end_stop && (flags & (model::kStopH | model::kStopV));
-    // One branch for the four checks (no side effects: | instead of ||).
-    if (!detail::allFinite(x) | stop | (std::abs(w_h) > o.max_rotor_rpm) |
-        (std::abs(w_v) > o.max_rotor_rpm)) [[unlikely]] {
+    // One branch for the four checks.
+    if (!detail::healthy(x, w_h, w_v, o.max_rotor_rpm) | stop) [[unlikely]] {
       const RunFailure why = !detail::allFinite(x)             ? RunFailure::NonFinite
                              : stop && (flags & model::kStopH) ? RunFailure::StopH
                              : stop                            ? RunFailure::StopV
