@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <span>
 #include <vector>
 
 #include "util/error.hpp"
@@ -67,16 +68,13 @@ void checkSampleTime(const config::Scenario& s, double controller_Ts,
 }
 
 namespace {
-metrics::PlaneMetrics planeMetrics(const sim::ClosedLoopTrace& tr, int j, const metrics::Options& o,
-                                   std::array<std::vector<double>, 4>& buf) {
-  const std::size_t n = tr.t.size();
-  for (auto& b : buf) b.resize(n);
-  auto &r = buf[0], &y = buf[1], &u = buf[2], &us = buf[3];
-  for (std::size_t k = 0; k < n; ++k) {
-    r[k] = tr.r[k][j], y[k] = tr.y_seen[k][j];
-    u[k] = tr.u[k][j], us[k] = tr.u_sat[k][j];
-  }
-  return metrics::compute(metrics::Signals{tr.t, r, y, u, us}, o);
+// The trace's per-sample pairs, read in place as 2 n interleaved doubles (plane 0, plane 1).
+static_assert(sizeof(sim::Pair) == 2 * sizeof(double));
+static_assert(sizeof(model::Input<double>) == 2 * sizeof(double));
+template <class P>
+std::span<const double> interleaved(const std::vector<P>& v) {
+  if (v.empty()) return {};
+  return {reinterpret_cast<const double*>(v.data()), 2 * v.size()};
 }
 }  // namespace
 
@@ -127,8 +125,12 @@ void evaluate(const PreparedScenario& p, const AnyController& controller, Evalua
 }
 
 void measure(const PreparedScenario& p, Evaluation& ev) {
-  ev.horizontal = planeMetrics(ev.trace, 0, p.metric_options, ev.scratch);
-  ev.vertical = planeMetrics(ev.trace, 1, p.metric_options, ev.scratch);
+  const sim::ClosedLoopTrace& tr = ev.trace;
+  auto m = metrics::computePair(
+      {tr.t, interleaved(tr.r), interleaved(tr.y_seen), interleaved(tr.u), interleaved(tr.u_sat)},
+      p.metric_options, ev.scratch);
+  ev.horizontal = std::move(m[0]);
+  ev.vertical = std::move(m[1]);
   ev.failed = ev.trace.failed;
   ev.failure = ev.trace.failure;
   ev.penalty =

@@ -20,8 +20,8 @@ struct Evaluation {
   metrics::PlaneMetrics horizontal, vertical;  ///< on the run (truncated when failed)
   bool failed = false;
   std::string failure;
-  double penalty = 0;                          ///< 0 when the run completed
-  std::array<std::vector<double>, 4> scratch;  ///< per-plane signal buffers of the metrics
+  double penalty = 0;            ///< 0 when the run completed
+  metrics::PairScratch scratch;  ///< the metrics' buffers, reused
 };
 
 /// Runs the scenario's closed loop with a fresh copy of `controller` (its state starts reset).
