@@ -25,6 +25,7 @@
 #include "engine/controller.hpp"
 #include "engine/evaluate.hpp"
 #include "runtime/dilqrc.hpp"
+#include "sim/integrators.hpp"
 
 #include "tests/util/counting_new.hpp"
 
@@ -237,6 +238,32 @@ void BM_KernelRatio(benchmark::State& st) {
   st.counters["ratio_sincos"] = t_eng / t_cos;
 }
 BENCHMARK(BM_KernelRatio)->Unit(benchmark::kMicrosecond);
+
+/// The closed loop alone (sim::runClosedLoop, no metrics) against the reference, alternately on
+/// the thread CPU clock: loop_ratio = loop / reference; the rest of BM_KernelRatio's ratio is
+/// the metrics (engine::measure).
+void BM_LoopRatio(benchmark::State& st) {
+  Setup& s = setup();
+  const auto& m = std::get<model::PaperModel<double>>(s.scenario.model.model);
+  const auto& c0 = std::get<sim::DecoupledDilqrc<1, 1>>(s.built.controller);
+  sim::ClosedLoopTrace tr;
+  const model::State<double> x0 = model::State<double>::Zero();
+  double t_ref = 0, t_loop = 0;
+  for (auto _ : st) {
+    const double t0 = threadCpuSeconds();
+    benchmark::DoNotOptimize(reference(s.exact));
+    const double t1 = threadCpuSeconds();
+    auto c = c0;
+    sim::FixedStepper<model::PaperModel<double>> stp(m, sim::Method::Rk4, 1);
+    sim::runClosedLoop(m, stp, c, s.prepared.inputs, s.prepared.options, x0, tr);
+    benchmark::DoNotOptimize(tr.y_seen.back());
+    const double t2 = threadCpuSeconds();
+    t_ref += t1 - t0, t_loop += t2 - t1;
+  }
+  st.counters["loop_ratio"] = t_loop / t_ref;
+  st.counters["loop_us"] = 1e6 * t_loop / static_cast<double>(st.iterations());
+}
+BENCHMARK(BM_LoopRatio)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
