@@ -97,15 +97,22 @@ void BM_ClosedLoopSimulation(benchmark::State& st) {
   st.counters["allocs_per_run"] = static_cast<double>(allocs);
 }
 BENCHMARK(BM_ClosedLoopSimulation)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);  // full, lean
-// metrics::compute alone, both planes, on the trace of the kernel benchmark's scenario
-// (bench/reference/scenario.yaml: 30 s at 10 ms, steps from rest, saturating DILQRC), the
-// columns copied out as engine::measure does. samples_per_s counts both planes' samples.
-void BM_Metrics(benchmark::State& st) {
-  const config::Scenario s = config::loadScenario(kSrc + "/bench/reference/scenario.yaml");
-  const engine::BuiltController bc = engine::buildController(fixture().c);
-  const engine::PreparedScenario p = engine::prepare(s, /*record_full=*/false);
+// The trace of the kernel benchmark's scenario (bench/reference/scenario.yaml: 30 s at 10 ms,
+// steps from rest, saturating DILQRC) that the metrics benchmarks measure.
+struct MetricsInput {
+  config::Scenario s = config::loadScenario(kSrc + "/bench/reference/scenario.yaml");
+  engine::BuiltController bc = engine::buildController(fixture().c);
+  engine::PreparedScenario p = engine::prepare(s, /*record_full=*/false);
   engine::Evaluation ev;
-  engine::evaluate(p, bc.controller, ev);
+  MetricsInput() { engine::evaluate(p, bc.controller, ev); }
+};
+
+// metrics::compute alone, both planes, on MetricsInput's trace, the columns copied out (as
+// engine::measure did before computePair). samples_per_s counts both planes' samples.
+void BM_Metrics(benchmark::State& st) {
+  const MetricsInput in;
+  const engine::PreparedScenario& p = in.p;
+  const engine::Evaluation& ev = in.ev;
   const sim::ClosedLoopTrace& tr = ev.trace;
   const std::size_t n = tr.t.size();
   std::array<std::array<std::vector<double>, 4>, 2> col;
@@ -130,13 +137,11 @@ void BM_Metrics(benchmark::State& st) {
 BENCHMARK(BM_Metrics)->Unit(benchmark::kMicrosecond);
 
 // metrics::computePair on the same trace, read in place (the planes interleaved per sample as
-// the trace stores them): what engine::measure would cost on it, the column copies included.
+// the trace stores them), as engine::measure calls it.
 void BM_MetricsPair(benchmark::State& st) {
-  const config::Scenario s = config::loadScenario(kSrc + "/bench/reference/scenario.yaml");
-  const engine::BuiltController bc = engine::buildController(fixture().c);
-  const engine::PreparedScenario p = engine::prepare(s, /*record_full=*/false);
-  engine::Evaluation ev;
-  engine::evaluate(p, bc.controller, ev);
+  const MetricsInput in;
+  const engine::PreparedScenario& p = in.p;
+  const engine::Evaluation& ev = in.ev;
   const sim::ClosedLoopTrace& tr = ev.trace;
   const std::size_t n = tr.t.size();
   const auto pairs = [n](const double* first) { return std::span<const double>(first, 2 * n); };
