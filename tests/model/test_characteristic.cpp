@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
 #include <unsupported/Eigen/AutoDiff>
 #include <vector>
 
@@ -80,4 +83,42 @@ TEST(Characteristic, TableSegmentSearchEqualsBinarySearch) {
     xs.push_back(-2500.0 + 6000.0 * static_cast<double>(state >> 11) * 0x1.0p-53);
   }
   for (double x : xs) ASSERT_EQ(ch.control(x), reference(x)) << "w = " << x;
+}
+
+namespace {
+std::uint64_t bitsOf(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+}  // namespace
+
+// The double clamp (maxsd/minsd) gives the bits of the two ifs it replaced, for every argument:
+// control = 1 x + (-0) is x itself (-0 kept), so control(w) is the clamped argument.
+TEST(Characteristic, PolynomialClampIsTheTwoIfsBitForBit) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::pair<double, double>> ranges = {
+      {-7546, 7771}, {0.0, 10.0}, {-0.0, 0.0}, {3.0, 3.0}, {-inf, inf}, {nan, 5.0}, {-5.0, nan}};
+  std::vector<double> ws = {0.0, -0.0, 1.0, -1.0, 7771.0, -7546.0, 1e308, -1e308, inf, -inf, nan};
+  for (double w = -9000; w <= 9000; w += 37.25) ws.push_back(w);
+  for (const auto& [lo, hi] : ranges) {
+    for (double b : {lo, hi})
+      if (std::isfinite(b))
+        ws.insert(ws.end(), {std::nextafter(b, -inf), b, std::nextafter(b, inf)});
+    const auto c = Characteristic<double>::polynomial({1.0, -0.0}, {1.0, -0.0}, lo, hi);
+    for (double w : ws) {
+      double expected = w;
+      if (w < lo) expected = lo;
+      if (w > hi) expected = hi;
+      EXPECT_EQ(bitsOf(c.control(w)), bitsOf(expected))
+          << "w " << w << " in [" << lo << ", " << hi << "]";
+      EXPECT_EQ(bitsOf(c.thrust(w)), bitsOf(expected));
+    }
+  }
+}
+
+TEST(Characteristic, PolynomialRefusesAReversedRange) {
+  EXPECT_THROW(Characteristic<double>::polynomial({1.0}, {1.0}, 5.0, 3.0), std::invalid_argument);
+  EXPECT_NO_THROW(Characteristic<double>::polynomial({1.0}, {1.0}, 3.0, 3.0));
 }
