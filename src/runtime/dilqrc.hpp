@@ -264,10 +264,13 @@ class Dilqrc {
     // Integrator with back-calculation, exact over the sample for the current pattern.
     Vec<NU> d{};
     for (std::size_t i = 0; i < nu; ++i) {
-      const auto row = static_cast<std::size_t>(g_.tracked[i]);
+      // One output: valid() holds here, so tracked[0] = 0 (a constant index keeps y in a register).
+      const auto row = ny == 1 ? std::size_t{0} : static_cast<std::size_t>(g_.tracked[i]);
       d[i] = (r[i] - y[row]) + g_.Kb * (out.u_sat[i] - out.u[i]);
     }
-    const Mat<NU, NU>& gam = gamma_[out.pattern];
+    // One input: the pattern is the saturation flag (a select, not an index computed from it).
+    const Mat<NU, NU>& gam =
+        nu == 1 ? (out.saturated[0] ? gamma_[1] : gamma_[0]) : gamma_[out.pattern];
     for (std::size_t i = 0; i < nu; ++i)
       for (std::size_t j = 0; j < nu; ++j) xa_[i] += gam[i][j] * d[j];
     // Observer, driven by the saturated input.
