@@ -22,6 +22,24 @@
 
 namespace tras::model {
 
+namespace detail {
+/// The clamp of a polynomial's argument on double: x = w; if (w < lo) x = lo; if (w > hi) x = hi;
+/// as max_sd(lo, w) = lo > w ? lo : w, then min_sd(hi, .) = hi < . ? hi : . -- the same value for
+/// every w (NaN stays NaN, -0 stays -0; NaN bounds leave w alone), given lo <= hi. One
+/// instruction each on the rotor state's dependency chain, where GCC's if-conversion of the two
+/// ifs made a compare-and-blend of ~7 cycles per derivative.
+TRAS_ALWAYS_INLINE double clampOrdered(double w, double lo, double hi) {
+#if defined(__SSE2__)
+  return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(hi), _mm_max_sd(_mm_set_sd(lo), _mm_set_sd(w))));
+#else
+  double x = w;
+  if (w < lo) x = lo;
+  if (w > hi) x = hi;
+  return x;
+#endif
+}
+}  // namespace detail
+
 template <class T>
 class Characteristic {
  public:
@@ -48,7 +66,7 @@ class Characteristic {
   /// the argument is clamped to [speed_min, speed_max], which also bounds the rotor speed.
   static Characteristic polynomial(std::vector<T> control_coeffs, std::vector<T> thrust_coeffs,
                                    double speed_min, double speed_max) {
-    if (speed_min > speed_max)  // the clamp (clampArgument) relies on the order
+    if (speed_min > speed_max)  // the clamp (detail::clampOrdered) relies on the order
       throw std::invalid_argument("Characteristic::polynomial: speed_min > speed_max");
     Characteristic c;
     c.kind_ = Kind::Polynomial;
@@ -93,7 +111,7 @@ class Characteristic {
     // Clamped polynomials. Outside the range the value is held (zero slope).
     T x = w;
     if constexpr (std::is_same_v<T, double>) {
-      x = clampArgument(w);
+      x = detail::clampOrdered(w, speed_min_, speed_max_);
     } else {
       if (wv < speed_min_) x = T(speed_min_);
       if (wv > speed_max_) x = T(speed_max_);
@@ -282,23 +300,6 @@ class Characteristic {
     fill(thrust_, fixed_thrust_, n_thrust_);
   }
 
-  /// double: the clamp of bothScalar as maxsd/minsd (one instruction each, on the rotor
-  /// state's dependency chain, where the compiler's if-conversion made a compare-and-blend of
-  /// ~7 cycles per derivative): max_sd(lo, w) = lo > w ? lo : w, then min_sd(hi, .) =
-  /// hi < . ? hi : . -- the value of the two ifs for every w (NaN stays NaN, -0 stays -0; NaN
-  /// bounds leave w alone in both), given speed_min_ <= speed_max_ (polynomial() checks it).
-  TRAS_ALWAYS_INLINE double clampArgument(double w) const {
-#if defined(__SSE2__)
-    const __m128d lo = _mm_set_sd(speed_min_), hi = _mm_set_sd(speed_max_);
-    return _mm_cvtsd_f64(_mm_min_sd(hi, _mm_max_sd(lo, _mm_set_sd(w))));
-#else
-    double x = w;
-    if (w < speed_min_) x = speed_min_;
-    if (w > speed_max_) x = speed_max_;
-    return x;
-#endif
-  }
-
   /// Horner's scheme on n (1..kFixed) coefficients, highest power first.
   TRAS_ALWAYS_INLINE static T hornerN(const T* c, int n, const T& x) {
     switch (n) {
@@ -376,9 +377,7 @@ class Characteristic {
 
  public:
   /// Lanes: whether bothLanes finds a table's segments by the direct lookup (else the walk).
-  bool directLookup() const {
-    return !direct_.empty();
-  }
+  bool directLookup() const { return !direct_.empty(); }
 
  private:
   /// The bucket of speed w as bothDirect finds it: clamp((w - w0) * inv_h, 0, top) truncated
