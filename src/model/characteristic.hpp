@@ -116,10 +116,7 @@ class Characteristic {
       if (wv < speed_min_) x = T(speed_min_);
       if (wv > speed_max_) x = T(speed_max_);
     }
-    if (n_control_ > 0 && n_thrust_ > 0)  // both held in the object (up to kFixed each)
-      return {hornerN(fixed_control_.data(), n_control_, x),
-              hornerN(fixed_thrust_.data(), n_thrust_, x)};
-    return {horner(control_, x), horner(thrust_, x)};
+    return polynomials(x);
   }
 
   /// Lanes: the same operations per lane; a table's segment is found per lane and its values
@@ -153,7 +150,16 @@ class Characteristic {
     }
     T x = select(w < T(speed_min_), T(speed_min_), w);
     x = select(w > T(speed_max_), T(speed_max_), x);
-    if (n_control_ > 0 && n_thrust_ > 0)
+    return polynomials(x);
+  }
+
+  /// Both polynomials at the clamped argument x. Degree 5 (six coefficients: the paper's, the
+  /// manufacturer's and identify's default) has its own unrolled path: without the count switch
+  /// and its indirect jumps on the rotor state's dependency chain; the same operations as any path.
+  TRAS_ALWAYS_INLINE Values polynomials(const T& x) const {
+    if (n_control_ == 6 && n_thrust_ == 6) [[likely]]
+      return {hornerFixed<6>(fixed_control_.data(), x), hornerFixed<6>(fixed_thrust_.data(), x)};
+    if (n_control_ > 0 && n_thrust_ > 0)  // both held in the object (up to kFixed each)
       return {hornerN(fixed_control_.data(), n_control_, x),
               hornerN(fixed_thrust_.data(), n_thrust_, x)};
     return {horner(control_, x), horner(thrust_, x)};
