@@ -118,6 +118,31 @@ TEST(Characteristic, PolynomialClampIsTheTwoIfsBitForBit) {
   }
 }
 
+// Degree 5 (six coefficients each) takes its own unrolled path; one of another count goes through
+// the count switch. Both must be Horner's scheme on the clamped argument, bit for bit.
+TEST(Characteristic, PolynomialPathsAreHornersSchemeBitForBit) {
+  const std::vector<double> c6 = {-1.08e-20, 5.25e-18, 1.43e-12, -8.13e-10, 0.0001534, 0.002067};
+  const std::vector<double> t6 = {-4.869e-20, -5.035e-17, 4.64e-12, 7.562e-9, 2.435e-5, -0.003716};
+  const std::vector<double> t5(t6.begin() + 1, t6.end());
+  const auto horner = [](const std::vector<double>& c, double x) {
+    double a = c[0];
+    for (std::size_t k = 1; k < c.size(); ++k) a = a * x + c[k];
+    return a;
+  };
+  const double lo = -7546, hi = 7771;
+  const auto fast = Characteristic<double>::polynomial(c6, t6, lo, hi);   // 6 and 6
+  const auto mixed = Characteristic<double>::polynomial(c6, t5, lo, hi);  // 6 and 5: the switch
+  for (double w = -9000; w <= 9000; w += 3.0625) {
+    for (double v : {w, std::nextafter(w, 0.0), -w}) {
+      const double x = std::clamp(v, lo, hi);
+      EXPECT_EQ(bitsOf(fast.control(v)), bitsOf(horner(c6, x))) << v;
+      EXPECT_EQ(bitsOf(fast.thrust(v)), bitsOf(horner(t6, x))) << v;
+      EXPECT_EQ(bitsOf(mixed.control(v)), bitsOf(horner(c6, x))) << v;
+      EXPECT_EQ(bitsOf(mixed.thrust(v)), bitsOf(horner(t5, x))) << v;
+    }
+  }
+}
+
 TEST(Characteristic, PolynomialRefusesAReversedRange) {
   EXPECT_THROW(Characteristic<double>::polynomial({1.0}, {1.0}, 5.0, 3.0), std::invalid_argument);
   EXPECT_NO_THROW(Characteristic<double>::polynomial({1.0}, {1.0}, 3.0, 3.0));
