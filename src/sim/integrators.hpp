@@ -40,23 +40,25 @@ struct NoProjection {
 
 /// One RK4 step of length h with input u held:
 /// x += h/6 (k1 + 2 k2 + 2 k3 + k4), k1 = f(x), k2 = f(x + h/2 k1), k3 = f(x + h/2 k2), k4 = f(x +
-/// h k3).
+/// h k3). The sum ((k1 + 2 k2) + 2 k3) + k4 is accumulated stage by stage, the same operations
+/// in the same order as the formula, so only one stage's k is alive at a time (the four k's kept
+/// to the end cost the flattened closed loop spills and packing: kernel ratio 1.34 -> 1.28).
 template <class Model, class T>
 TRAS_ALWAYS_INLINE void rk4Step(const Model& m, model::State<T>& x, const model::Input<T>& u,
                                 double h) {
   using S = model::State<T>;
   constexpr int n = model::kStates;
   const double hh = 0.5 * h;
-  S xs;
-  const S k1 = m.derivative(x, u);
-  for (int i = 0; i < n; ++i) xs[i] = x[i] + hh * k1[i];
-  const S k2 = m.derivative(xs, u);
-  for (int i = 0; i < n; ++i) xs[i] = x[i] + hh * k2[i];
-  const S k3 = m.derivative(xs, u);
-  for (int i = 0; i < n; ++i) xs[i] = x[i] + h * k3[i];
-  const S k4 = m.derivative(xs, u);
+  S xs, sum;
+  S k = m.derivative(x, u);
+  for (int i = 0; i < n; ++i) sum[i] = k[i], xs[i] = x[i] + hh * k[i];
+  k = m.derivative(xs, u);
+  for (int i = 0; i < n; ++i) sum[i] = sum[i] + 2.0 * k[i], xs[i] = x[i] + hh * k[i];
+  k = m.derivative(xs, u);
+  for (int i = 0; i < n; ++i) sum[i] = sum[i] + 2.0 * k[i], xs[i] = x[i] + h * k[i];
+  k = m.derivative(xs, u);
   const double h6 = h / 6.0;
-  for (int i = 0; i < n; ++i) x[i] += h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  for (int i = 0; i < n; ++i) x[i] += h6 * (sum[i] + k[i]);
 }
 
 /// One Dormand-Prince 5th-order step of length h with input u held (Simulink ode5); the stage
