@@ -19,6 +19,7 @@
 #include "engine/assessment.hpp"
 #include "engine/campaign.hpp"
 #include "util/error.hpp"
+#include "util/fresh_dir.hpp"
 #include "util/time.hpp"
 
 namespace tras::cli {
@@ -257,8 +258,11 @@ int tuneRun(const Options& o, std::string& run_dir_out) {
 
   engine::RunOptions ro;
   ro.results_root = o.out;
-  // The id known here (runCampaign would take the same timestamp): a lost MPI rank prints it.
-  ro.run_id = o.run_id.empty() && !o.resume ? util::timestamp() : o.run_id;
+  // The id known here (a lost MPI rank prints it): by default the time stamp, made unique by
+  // creating its folder (runs started in the same second get -2, -3, ...).
+  ro.run_id = o.run_id.empty() && !o.resume
+                  ? util::createFreshDirectory(fs::path(o.out) / c.name, util::timestamp(), "--out")
+                  : o.run_id;
   run_dir_out = (fs::path(o.out) / c.name / ro.run_id).string();
   ro.resume = o.resume;
   ro.threads = o.threads;
@@ -347,8 +351,8 @@ void addTuneCommand(CLI::App& app, std::function<int()>& run) {
       "(tables.md, tables.json); --no-assess skips it.\n"
       "At the end report.md and report.html (figures: responses, controls, convergence,\n"
       "observer study, Bode) are written into the run directory; --no-report skips them.\n"
-      "The run id defaults to a timestamp (YYYYmmdd-HHMMSS); an existing run id is refused\n"
-      "unless --resume is given.\n"
+      "The run id defaults to a timestamp (YYYYmmdd-HHMMSS; -2, -3, ... for runs started in\n"
+      "the same second); an existing run id is refused unless --resume is given.\n"
       "Resume: --run ID --resume continues that run: the journal must have been written for the\n"
       "same bytes of the campaign file and of every file it reads (scenarios, models, base\n"
       "controller, design; else exit 2); every complete batch in it is replayed into the\n"
@@ -366,7 +370,9 @@ void addTuneCommand(CLI::App& app, std::function<int()>& run) {
       "130 interrupted.");
   c->add_option("CAMPAIGN", o.campaign, "campaign file (e.g. scenarios/campaigns/paper_pso.yaml)")
       ->required();
-  c->add_option("--run", o.run_id, "run id (default: a timestamp); required with --resume");
+  c->add_option("--run", o.run_id,
+                "run id (default: the local time YYYYmmdd-HHMMSS, -2, -3, ... within one second); "
+                "required with --resume");
   c->add_flag("--resume", o.resume, "continue the run given by --run from its journal");
   c->add_option("--threads", o.threads, "worker threads (0: all cores; default: the campaign's)")
       ->check(threadCount());

@@ -24,6 +24,7 @@
 #include "util/error.hpp"
 #include "util/file.hpp"
 #include "util/format.hpp"
+#include "util/fresh_dir.hpp"
 #include "util/names.hpp"
 
 namespace tras::engine {
@@ -301,7 +302,10 @@ std::pair<fs::path, std::shared_ptr<const util::DirLock>> openRunDir(const confi
   std::error_code ec;
   if (fs::exists(root, ec) && !fs::is_directory(root, ec))
     throw InputError(root.string(), "--out", "exists and is not a folder (the results root)");
-  const fs::path dir = root / c.name / (o.run_id.empty() ? util::timestamp() : o.run_id);
+  const fs::path dir =
+      root / c.name /
+      (o.run_id.empty() ? util::createFreshDirectory(root / c.name, util::timestamp(), "--out")
+                        : o.run_id);
   const fs::path journal = dir / results::file::kJournal;
   if (o.resume) {
     if (!fs::is_directory(dir, ec))

@@ -16,6 +16,7 @@
 #include "results/tuning_files.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/fresh_dir.hpp"
 #include "util/names.hpp"
 
 namespace tras::engine {
@@ -75,9 +76,9 @@ ComparisonResult compareTuners(const config::CampaignFile& c, const ComparisonOp
   if (o.tuners.empty()) throw InputError(c.file, "--tuner", "expected at least one tuner");
   if (o.seeds.empty()) throw InputError(c.file, "--seeds", "expected at least one seed");
   const std::size_t budget = o.budget ? o.budget : c.budget;
-  const fs::path dir =
-      fs::path(o.results_root) / c.name / (o.id.empty() ? "compare-" + util::timestamp() : o.id);
-  if (fs::exists(dir)) throw InputError(dir.string(), "", "comparison directory exists");
+  const fs::path parent = fs::path(o.results_root) / c.name;
+  if (!o.id.empty() && fs::exists(parent / o.id))
+    throw InputError((parent / o.id).string(), "", "comparison directory exists");
   // Validate every tuner before running anything.
   std::vector<config::CampaignFile> files;
   for (const TunerSpec& t : o.tuners) {
@@ -88,6 +89,10 @@ ComparisonResult compareTuners(const config::CampaignFile& c, const ComparisonOp
     validateTuner(cc);
     files.push_back(std::move(cc));
   }
+  // The default id is a time stamp, made unique by creating its folder (after validation).
+  const fs::path dir = parent / (o.id.empty() ? util::createFreshDirectory(
+                                                    parent, "compare-" + util::timestamp(), "--out")
+                                              : o.id);
   ComparisonResult res;
   res.dir = dir.string();
   // costs[tuner][phase][checkpoint] over seeds

@@ -187,6 +187,23 @@ TEST(Cli, TuneWritesRunRefusesExistingRunAndResumes) {
   EXPECT_EQ(run(base + " --run nosuchrun --resume"), 2);  // no journal
 }
 
+// Runs without --run are named by the time stamp; runs of the same second (a tiny campaign takes
+// well under one) get -2, -3, ... instead of the refusal an existing run id gets.
+TEST(Cli, TuneWithoutRunIdNeverCollides) {
+  const fs::path campaign = tinyCampaign("pso");
+  const fs::path out = campaign.parent_path() / "results_stamped";
+  fs::remove_all(out);
+  const std::string base =
+      "tune " + campaign.string() + " --quiet --no-report --out " + out.string();
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(run(base), 0) << "run " << i;
+  std::size_t runs = 0;
+  for (const auto& e : fs::directory_iterator(out / "tiny_pso")) {
+    EXPECT_TRUE(fs::exists(e.path() / "journal.jsonl")) << e.path();
+    ++runs;
+  }
+  EXPECT_EQ(runs, 3u);
+}
+
 // A run id or export name that could leave --out is refused before anything is written (exit 2,
 // the message names the option); plain names with dots are fine.
 TEST(Cli, RunIdAndExportNameStayInsideOut) {

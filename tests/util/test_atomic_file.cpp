@@ -16,6 +16,7 @@
 #include "util/atomic_file.hpp"
 #include "util/dir_lock.hpp"
 #include "util/file.hpp"
+#include "util/fresh_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace tras;
@@ -130,5 +131,59 @@ TEST(DirLock, IsExclusiveAcrossProcessesAndFreedWhenTheHolderExits) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   EXPECT_NO_THROW(util::DirLock again(d));  // the kernel dropped the dead holder's lock
+  fs::remove_all(d);
+}
+
+// A run the user did not name gets the time stamp as its id; two runs of the same second must not
+// collide (the second used to stop with "a run with this id exists").
+TEST(FreshDirectory, TakesTheStemThenNumberedNamesAndSkipsAFile) {
+  const fs::path d = freshDir("tras_fresh");
+  EXPECT_EQ(util::createFreshDirectory(d / "camp", "20261215-222427", "--out"), "20261215-222427");
+  EXPECT_EQ(util::createFreshDirectory(d / "camp", "20261215-222427", "--out"),
+            "20261215-222427-2");
+  std::ofstream(d / "camp" / "20261215-222427-3") << "a file, not a run";
+  EXPECT_EQ(util::createFreshDirectory(d / "camp", "20261215-222427", "--out"),
+            "20261215-222427-4");
+  EXPECT_TRUE(fs::is_directory(d / "camp" / "20261215-222427-4"));
+  EXPECT_EQ(entries(d / "camp"), 4u);
+  fs::remove_all(d);
+}
+
+TEST(FreshDirectory, ConcurrentProcessesGetDifferentFolders) {
+  const fs::path d = freshDir("tras_fresh_mp");
+  constexpr int kChildren = 6;
+  pid_t pids[kChildren];
+  for (pid_t& pid : pids) {
+    pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      try {
+        util::createFreshDirectory(d, "stamp", "--out");
+        ::_exit(0);
+      } catch (...) {
+        ::_exit(1);
+      }
+    }
+  }
+  for (pid_t pid : pids) {
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
+  EXPECT_EQ(entries(d), static_cast<std::size_t>(kChildren));  // six folders, six names
+  for (const auto& e : fs::directory_iterator(d)) EXPECT_TRUE(e.is_directory());
+  fs::remove_all(d);
+}
+
+TEST(FreshDirectory, AParentThatIsAFileIsBadInputNamingTheOption) {
+  const fs::path d = freshDir("tras_fresh_file");
+  std::ofstream(d / "camp") << "a file";
+  try {
+    util::createFreshDirectory(d / "camp", "stamp", "--out");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--out"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("is not a folder"), std::string::npos) << e.what();
+  }
   fs::remove_all(d);
 }
