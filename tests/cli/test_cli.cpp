@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -187,21 +188,36 @@ TEST(Cli, TuneWritesRunRefusesExistingRunAndResumes) {
   EXPECT_EQ(run(base + " --run nosuchrun --resume"), 2);  // no journal
 }
 
-// Runs without --run are named by the time stamp; runs of the same second (a tiny campaign takes
-// well under one) get -2, -3, ... instead of the refusal an existing run id gets.
+// Runs without --run are named by the time stamp (local YYYYmmdd-HHMMSS). With an earlier run
+// already holding the stamp of this second and the next few, a run without --run must still
+// start (as <stamp>-2), not stop with "a run with this id exists".
 TEST(Cli, TuneWithoutRunIdNeverCollides) {
   const fs::path campaign = tinyCampaign("pso");
   const fs::path out = campaign.parent_path() / "results_stamped";
   fs::remove_all(out);
+  const fs::path runs = out / "tiny_pso";
+  const std::time_t now = std::time(nullptr);
+  for (int dt = 0; dt < 4; ++dt) {  // the seconds the runs below can start in
+    const std::time_t t = now + dt;
+    std::tm tm{};
+    localtime_r(&t, &tm);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
+    fs::create_directories(runs / stamp);
+    std::ofstream(runs / stamp / "journal.jsonl") << "{}\n";  // an earlier run's journal
+  }
   const std::string base =
       "tune " + campaign.string() + " --quiet --no-report --out " + out.string();
-  for (int i = 0; i < 3; ++i) ASSERT_EQ(run(base), 0) << "run " << i;
-  std::size_t runs = 0;
-  for (const auto& e : fs::directory_iterator(out / "tiny_pso")) {
-    EXPECT_TRUE(fs::exists(e.path() / "journal.jsonl")) << e.path();
-    ++runs;
+  for (int i = 0; i < 2; ++i) ASSERT_EQ(run(base), 0) << "run " << i;
+  std::size_t fresh = 0;
+  for (const auto& e : fs::directory_iterator(runs)) {
+    const std::string name = e.path().filename().string();
+    if (name.find('-', 9) == std::string::npos) continue;     // one of the four stamps
+    EXPECT_EQ(name.substr(name.size() - 2, 1), "-") << name;  // <stamp>-2 or <stamp>-3
+    EXPECT_TRUE(fs::exists(e.path() / "journal.jsonl")) << name;
+    ++fresh;
   }
-  EXPECT_EQ(runs, 3u);
+  EXPECT_EQ(fresh, 2u);
 }
 
 // A run id or export name that could leave --out is refused before anything is written (exit 2,
